@@ -1,0 +1,23 @@
+// File helpers: whole-file reads with clear errors, and atomic writes (temp file + rename) so a
+// failing run never leaves a half-written output.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace manava {
+
+/// Reads a whole file. @throws InputError naming the file when it cannot be read.
+std::string readTextFile(const std::filesystem::path& path);
+
+/// Writes `content` to `path` atomically: a temporary file beside it, then rename.
+/// Creates parent directories. @throws std::runtime_error when the file cannot be written.
+void writeFileAtomic(const std::filesystem::path& path, const std::string& content);
+
+/// The bundled data directory (scenes, robots): $MANAVA_DATA if set, else the source tree's data/.
+std::filesystem::path dataDir();
+
+/// The optional ../shared directory of real public data; empty path when absent.
+std::filesystem::path sharedDataDir();
+
+}  // namespace manava
