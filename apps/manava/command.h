@@ -19,8 +19,8 @@ using Setup = std::function<Runner(CLI::App& sub)>;
 struct CommandSpec {
   std::string name;         ///< e.g. "navigate"; "scene check" for nested ones is "scene" + child
   std::string description;
-  Setup setup;
   int order = 100;          ///< position in --help
+  Setup setup;
 };
 
 /// Registers a subcommand; used through MANAVA_COMMAND at namespace scope.

@@ -1,0 +1,65 @@
+// `manava demo [--out DIR] [--scene FILE]`: runs every registered demo section on the default scene,
+// prints them, and writes DIR/demo.json and DIR/report.md (atomically).
+#include <algorithm>
+#include <cstdio>
+
+#include "command.h"
+#include "demo_registry.h"
+#include "manava/core/file_io.h"
+#include "manava/core/version.h"
+#include "manava/world/scene_loader.h"
+#include "manava/world/scene_report.h"
+
+namespace manava::cli {
+
+namespace {
+std::vector<DemoSectionSpec>& sectionRegistry() {
+  static std::vector<DemoSectionSpec> r;
+  return r;
+}
+}  // namespace
+
+bool registerDemoSection(DemoSectionSpec spec) {
+  sectionRegistry().push_back(std::move(spec));
+  return true;
+}
+const std::vector<DemoSectionSpec>& demoSections() { return sectionRegistry(); }
+
+namespace {
+
+DemoSection sceneSection(const DemoContext& ctx) {
+  return {"Scene", world::sceneSummary(ctx.scene), world::sceneToJson(ctx.scene)};
+}
+MANAVA_DEMO_SECTION("scene", 0, sceneSection);
+
+Runner setupDemo(CLI::App& sub) {
+  auto out = std::make_shared<std::string>("manava-demo");
+  auto scene_file = std::make_shared<std::string>(world::defaultScenePath().string());
+  sub.add_option("--out", *out, "output folder for demo.json and report.md")->capture_default_str();
+  sub.add_option("--scene", *scene_file, "scene to run on (default: the bundled two-humans-and-PR2 table)");
+  return [out, scene_file]() {
+    const world::Scene scene = world::loadScene(*scene_file);
+    auto sections = demoSections();
+    std::stable_sort(sections.begin(), sections.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
+    nlohmann::json json{{"version", kVersion}, {"scene_file", *scene_file}, {"sections", nlohmann::json::object()}};
+    std::string report = "# manava demo\n\nScene file: `" + *scene_file + "`\n";
+    const DemoContext ctx{scene, *out};
+    for (const auto& spec : sections) {
+      DemoSection s = spec.run(ctx);
+      std::printf("== %s\n%s\n", s.title.c_str(), s.text.c_str());
+      std::fflush(stdout);
+      report += "\n## " + s.title + "\n\n```\n" + s.text + "```\n";
+      json["sections"][spec.key] = std::move(s.json);
+    }
+    // Written only after every section succeeded: a failing run leaves no partial output.
+    writeFileAtomic(std::filesystem::path(*out) / "demo.json", json.dump(2) + "\n");
+    writeFileAtomic(std::filesystem::path(*out) / "report.md", report);
+    std::printf("wrote %s/demo.json and %s/report.md\n", out->c_str(), out->c_str());
+    return 0;
+  };
+}
+
+MANAVA_COMMAND("demo", "Run the main job on the bundled default scene and write its JSON and report", 0, setupDemo);
+
+}  // namespace
+}  // namespace manava::cli

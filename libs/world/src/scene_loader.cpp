@@ -1,0 +1,244 @@
+// Scene YAML -> Scene. Parse and validate every entry, collecting all problems, then build.
+#include "manava/world/scene_loader.h"
+
+#include <cmath>
+#include <map>
+
+#include "manava/core/file_io.h"
+#include "manava/core/yaml_input.h"
+
+namespace manava::world {
+
+namespace {
+
+Pose readPose(const YamlValue& v) {
+  v.allowOnly({"xyz", "rpy"});
+  const Vec3 xyz = v.at("xyz").asVec3();
+  Vec3 rpy = Vec3::Zero();
+  if (auto r = v.find("rpy")) rpy = r->asVec3();
+  return makePose(xyz, rpy * (kPi / 180.0));
+}
+
+Shape readShape(const YamlValue& v, const std::filesystem::path& base_dir) {
+  v.allowOnly({"box", "cylinder", "sphere", "mesh"});
+  const auto keys = v.keys();
+  if (keys.size() != 1) v.fail("exactly one of box, cylinder, sphere, mesh", std::to_string(keys.size()) + " shape kinds");
+  if (auto b = v.find("box")) {
+    const auto n = b->asNumbers(3);
+    for (std::size_t i = 0; i < 3; ++i) (*b)[i].asPositive();
+    return Box{Vec3(n[0], n[1], n[2])};
+  }
+  if (auto c = v.find("cylinder")) {
+    c->allowOnly({"radius", "height"});
+    return Cylinder{c->at("radius").asPositive(), c->at("height").asPositive()};
+  }
+  if (auto s = v.find("sphere")) {
+    s->allowOnly({"radius"});
+    return Sphere{s->at("radius").asPositive()};
+  }
+  const YamlValue m = v.at("mesh");
+  m.allowOnly({"file", "scale"});
+  Vec3 scale = Vec3::Ones();
+  if (auto s = m.find("scale")) {
+    if (s->isScalar()) {
+      scale = Vec3::Constant(s->asPositive());
+    } else {
+      scale = s->asVec3();
+      for (std::size_t i = 0; i < 3; ++i) (*s)[i].asPositive();
+    }
+  }
+  const YamlValue f = m.at("file");
+  const std::filesystem::path path = base_dir / f.asString();
+  try {
+    return MeshShape{loadMesh(path, scale), path.string()};
+  } catch (const InputError& e) {
+    f.fail("a readable mesh file", "'" + f.asString() + "' (" + e.issues().front().got + ")");
+  }
+}
+
+Entity readObject(const YamlValue& v, const std::filesystem::path& base_dir) {
+  v.allowOnly({"id", "type", "shape", "pose", "weight", "graspable", "support", "container", "color"});
+  Entity e;
+  e.where = v.location();
+  e.name = v.at("id").asString();
+  if (e.name.empty()) v.at("id").fail("a non-empty id", "an empty string");
+  const std::string type = v.at("type").asEnum({"object", "furniture"});
+  e.kind = type == "furniture" ? EntityKind::Furniture : EntityKind::Object;
+  e.shape = readShape(v.at("shape"), base_dir);
+  e.X_WE = readPose(v.at("pose"));
+  e.props.graspable = e.kind == EntityKind::Object;
+  if (auto w = v.find("weight")) e.props.weight_kg = w->asNonNegative();
+  if (auto g = v.find("graspable")) e.props.graspable = g->asBool();
+  if (auto s = v.find("support")) e.props.is_support = s->asBool();
+  if (auto c = v.find("container")) e.props.is_container = c->asBool();
+  if (auto c = v.find("color")) c->asVec3();
+  return e;
+}
+
+struct AgentEntry {
+  Agent agent;
+  SourceLocation where;
+};
+
+/// Applies the `joints:` block: revolute/continuous values are degrees in the file, prismatic metres.
+void applyJoints(const YamlValue& joints, Agent& a) {
+  if (!joints.isMap()) joints.fail("a mapping of joint name to value", joints.describe());
+  const auto& kin = a.model->kinematics;
+  for (const auto& name : joints.keys()) {
+    const YamlValue jv = joints.at(name);
+    const int j = kin.jointIndex(name);
+    if (j < 0 || kin.joints[j].q_index < 0) {
+      std::string known;
+      for (const auto& jt : kin.joints)
+        if (jt.q_index >= 0) known += (known.empty() ? "" : ", ") + jt.name;
+      jv.fail("a movable joint of " + a.model->name + " (" + known + ")", "'" + name + "'");
+    }
+    const Joint& jt = kin.joints[j];
+    double value = jv.asDouble();
+    if (jt.type != JointType::Prismatic) value = deg2rad(value);
+    if (jt.type != JointType::Continuous && (value < jt.lower - 1e-9 || value > jt.upper + 1e-9)) {
+      const bool deg = jt.type != JointType::Prismatic;
+      const double k = deg ? 180.0 / kPi : 1.0;
+      jv.fail("a value within the joint limits [" + std::to_string(jt.lower * k) + ", " + std::to_string(jt.upper * k) +
+                  "]" + (deg ? " deg" : " m"),
+              jv.describe());
+    }
+    a.q[jt.q_index] = value;
+  }
+}
+
+AgentEntry readAgent(const YamlValue& v, const std::filesystem::path& base_dir,
+                     std::map<long, std::shared_ptr<const AgentModel>>& humans) {
+  v.allowOnly({"id", "type", "model", "posture", "height", "pose", "joints", "max_effort"});
+  AgentEntry out;
+  out.where = v.location();
+  Agent& a = out.agent;
+  a.name = v.at("id").asString();
+  if (a.name.empty()) v.at("id").fail("a non-empty id", "an empty string");
+  const std::string type = v.at("type").asEnum({"human", "robot"});
+  if (type == "human") {
+    if (v.has("model")) v.at("model").fail("no model for a human (the human is built in; use height)", v.at("model").describe());
+    a.height = 1.75;
+    if (auto h = v.find("height")) {
+      a.height = h->asPositive();
+      if (a.height < 1.0 || a.height > 2.3) h->fail("a stature between 1.0 and 2.3 m", h->describe());
+    }
+    const long key = std::lround(a.height * 1000.0);
+    auto& model = humans[key];
+    if (!model) model = makeHumanModel(HumanParams{a.height});
+    a.model = model;
+  } else {
+    if (v.has("height")) v.at("height").fail("no height for a robot (it comes from its model)", v.at("height").describe());
+    const YamlValue m = v.at("model");
+    try {
+      a.model = loadRobotModel(m.asString(), base_dir);
+    } catch (const InputError& e) {
+      // Re-anchor at the scene key so the user sees which line named the model.
+      std::string names;
+      for (const auto& n : builtinRobotNames()) names += (names.empty() ? "" : ", ") + n;
+      m.fail("a built-in robot (" + names + ") or a readable URDF path", "'" + m.asString() + "' (" + e.what() + ")");
+    }
+  }
+  a.q = a.model->kinematics.neutral();
+  if (auto p = v.find("posture")) {
+    a.posture = p->asString();
+    if (!applyPosture(*a.model, a.posture, a.q)) {
+      std::string known;
+      for (const auto& [name, preset] : a.model->semantics.postures) known += (known.empty() ? "" : ", ") + name;
+      p->fail("a posture of " + a.model->name + " (" + (known.empty() ? "none defined" : known) + ")", p->describe());
+    }
+  } else if (applyPosture(*a.model, "standing", a.q)) {
+    a.posture = "standing";
+  }
+  a.X_WB = readPose(v.at("pose"));
+  if (auto j = v.find("joints")) applyJoints(*j, a);
+  if (auto me = v.find("max_effort")) {
+    me->allowOnly({"see", "reach"});
+    a.max_effort.where = me->location();
+    if (auto s = me->find("see")) a.max_effort.see = s->asString();
+    if (auto r = me->find("reach")) a.max_effort.reach = r->asString();
+  }
+  return out;
+}
+
+Workspace readWorkspace(const YamlValue& v) {
+  v.allowOnly({"min", "max", "cell"});
+  Workspace w;
+  w.min = v.at("min").asVec3();
+  w.max = v.at("max").asVec3();
+  if (auto c = v.find("cell")) w.cell = c->asPositive();
+  for (int i = 0; i < 3; ++i)
+    if (!(w.max[i] > w.min[i])) v.at("max").fail("max > min on every axis", v.at("max").describe());
+  if (w.cellCount() > kMaxWorkspaceCells) {
+    v.fail("a workspace of at most " + std::to_string(kMaxWorkspaceCells) + " cells (enlarge cell or shrink the box)",
+           std::to_string(w.cellCount()) + " cells");
+  }
+  return w;
+}
+
+/// Runs `f`, turning an InputError into collected issues so one bad entry does not hide the next.
+template <class F>
+void collect(IssueCollector& issues, F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    for (const auto& i : e.issues()) issues.add(i);
+  }
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& yaml_text, const std::string& name, const std::filesystem::path& base_dir) {
+  const YamlValue root = parseYamlString(yaml_text, name);
+  if (!root.isMap()) root.fail("a scene mapping (name, workspace, objects, agents)", root.describe());
+  root.allowOnly({"name", "description", "workspace", "objects", "agents", "source"});
+  Scene scene;
+  scene.name = root.at("name").asString();
+  IssueCollector issues;
+  collect(issues, [&] {
+    if (auto w = root.find("workspace")) scene.workspace = readWorkspace(*w);
+  });
+  std::vector<Entity> objects;
+  std::vector<AgentEntry> agents;
+  std::map<std::string, SourceLocation> seen;
+  auto checkUnique = [&](const YamlValue& idv) {
+    const std::string id = idv.asString();
+    if (auto it = seen.find(id); it != seen.end()) {
+      idv.fail("a unique id (first used at line " + std::to_string(it->second.line) + ")", "duplicate '" + id + "'");
+    }
+    seen[id] = idv.location();
+  };
+  if (auto objs = root.find("objects")) {
+    const std::size_t n = objs->size();
+    for (std::size_t i = 0; i < n; ++i)
+      collect(issues, [&] {
+        const YamlValue ov = (*objs)[i];
+        objects.push_back(readObject(ov, base_dir));
+        checkUnique(ov.at("id"));
+      });
+  }
+  std::map<long, std::shared_ptr<const AgentModel>> humans;
+  if (auto ags = root.find("agents")) {
+    const std::size_t n = ags->size();
+    for (std::size_t i = 0; i < n; ++i)
+      collect(issues, [&] {
+        const YamlValue av = (*ags)[i];
+        agents.push_back(readAgent(av, base_dir, humans));
+        checkUnique(av.at("id"));
+      });
+  }
+  issues.throwIfAny();
+  for (auto& e : objects) scene.addEntity(std::move(e));
+  for (auto& a : agents) scene.addAgent(std::move(a.agent), a.where);
+  return scene;
+}
+
+Scene loadScene(const std::filesystem::path& file) {
+  Scene s = parseScene(readTextFile(file), file.string(), file.parent_path());
+  s.source = file;
+  return s;
+}
+
+std::filesystem::path defaultScenePath() { return dataDir() / "scenes" / "table-two-humans-pr2.yaml"; }
+
+}  // namespace manava::world

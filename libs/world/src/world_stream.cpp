@@ -1,0 +1,133 @@
+// JSON Lines world-state streams (nlohmann::json).
+#include "manava/world/world_stream.h"
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "manava/core/file_io.h"
+
+namespace manava::world {
+
+namespace {
+using nlohmann::json;
+
+[[noreturn]] void bad(const std::string& file, int line, const std::string& key, const std::string& expected,
+                      const std::string& got) {
+  throw InputError(InputIssue{{file, line, 0}, key, expected, got});
+}
+
+Vec3 readVec3(const json& j, const std::string& file, int line, const std::string& key) {
+  if (!j.is_array() || j.size() != 3) bad(file, line, key, "a list of 3 numbers", j.dump());
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) {
+    if (!j[i].is_number()) bad(file, line, key, "a list of 3 numbers", j.dump());
+    v[i] = j[i].get<double>();
+  }
+  return v;
+}
+
+bool isRevolute(const Joint& j) { return j.type == JointType::Revolute || j.type == JointType::Continuous; }
+}  // namespace
+
+std::vector<WorldFrame> parseWorldStream(const std::string& text, const std::string& name) {
+  std::vector<WorldFrame> frames;
+  std::istringstream in(text);
+  std::string line_text;
+  int line = 0;
+  while (std::getline(in, line_text)) {
+    ++line;
+    if (line_text.find_first_not_of(" \t\r") == std::string::npos) continue;
+    json j;
+    try {
+      j = json::parse(line_text);
+    } catch (const json::parse_error& e) {
+      bad(name, line, "", "one JSON object per line", e.what());
+    }
+    if (!j.is_object()) bad(name, line, "", "a JSON object", j.dump());
+    WorldFrame f;
+    f.line = line;
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (it.key() != "t" && it.key() != "poses" && it.key() != "joints")
+        bad(name, line, it.key(), "one of the keys t, poses, joints", "unknown key '" + it.key() + "'");
+    if (!j.contains("t") || !j["t"].is_number()) bad(name, line, "t", "a time in seconds", j.value("t", json()).dump());
+    f.t = j["t"].get<double>();
+    if (!frames.empty() && f.t < frames.back().t)
+      bad(name, line, "t", "times that do not decrease (previous " + std::to_string(frames.back().t) + ")", std::to_string(f.t));
+    if (j.contains("poses")) {
+      for (auto& [id, p] : j["poses"].items()) {
+        const std::string key = "poses." + id;
+        if (!p.is_object() || !p.contains("xyz")) bad(name, line, key, "an object with xyz (and rpy)", p.dump());
+        const Vec3 xyz = readVec3(p["xyz"], name, line, key + ".xyz");
+        const Vec3 rpy = p.contains("rpy") ? readVec3(p["rpy"], name, line, key + ".rpy") : Vec3::Zero();
+        f.poses[id] = makePose(xyz, rpy * (kPi / 180.0));
+      }
+    }
+    if (j.contains("joints")) {
+      for (auto& [id, js] : j["joints"].items()) {
+        if (!js.is_object()) bad(name, line, "joints." + id, "a mapping of joint name to value", js.dump());
+        for (auto& [jn, v] : js.items()) {
+          if (!v.is_number()) bad(name, line, "joints." + id + "." + jn, "a number", v.dump());
+          f.joints[id][jn] = v.get<double>();  // unit conversion needs the model: see applyFrame
+        }
+      }
+    }
+    frames.push_back(std::move(f));
+  }
+  return frames;
+}
+
+std::vector<WorldFrame> loadWorldStream(const std::filesystem::path& file) {
+  return parseWorldStream(readTextFile(file), file.string());
+}
+
+std::vector<EntityId> applyFrame(Scene& scene, const WorldFrame& frame, const std::string& stream_name) {
+  std::vector<EntityId> changed;
+  for (const auto& [id, pose] : frame.poses) {
+    auto e = scene.findEntity(id);
+    if (!e) bad(stream_name, frame.line, "poses." + id, "an entity of the scene", "unknown id '" + id + "'");
+    scene.setEntityPose(*e, pose);
+    changed.push_back(*e);
+  }
+  for (const auto& [id, values] : frame.joints) {
+    auto a = scene.findAgent(id);
+    if (!a) bad(stream_name, frame.line, "joints." + id, "an agent of the scene", "unknown id '" + id + "'");
+    const auto& kin = scene.agent(*a).model->kinematics;
+    Eigen::VectorXd q = scene.agent(*a).q;
+    for (const auto& [jn, v] : values) {
+      const int j = kin.jointIndex(jn);
+      if (j < 0 || kin.joints[j].q_index < 0)
+        bad(stream_name, frame.line, "joints." + id + "." + jn, "a movable joint of " + id, "'" + jn + "'");
+      q[kin.joints[j].q_index] = isRevolute(kin.joints[j]) ? deg2rad(v) : v;
+    }
+    scene.setAgentJoints(*a, q);
+    changed.push_back(scene.agent(*a).entity);
+  }
+  std::sort(changed.begin(), changed.end());
+  changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+  return changed;
+}
+
+std::string frameLine(const Scene& scene, double t, const std::vector<EntityId>& entities) {
+  json j;
+  j["t"] = t;
+  std::vector<EntityId> ids = entities;
+  if (ids.empty())
+    for (std::size_t i = 0; i < scene.entities().size(); ++i) ids.emplace_back(static_cast<EntityId::value_type>(i));
+  for (EntityId id : ids) {
+    const Entity& e = scene.entity(id);
+    const Vec3 rpy = rpyFromRotation(e.X_WE.linear()) * (180.0 / kPi);
+    const Vec3 xyz = e.X_WE.translation();
+    j["poses"][e.name] = {{"xyz", {xyz.x(), xyz.y(), xyz.z()}}, {"rpy", {rpy.x(), rpy.y(), rpy.z()}}};
+    if (e.kind == EntityKind::Agent) {
+      const Agent& a = scene.agent(e.agent);
+      for (const auto& jt : a.model->kinematics.joints) {
+        if (jt.q_index < 0) continue;
+        const double v = a.q[jt.q_index];
+        j["joints"][e.name][jt.name] = isRevolute(jt) ? rad2deg(v) : v;
+      }
+    }
+  }
+  return j.dump();
+}
+
+}  // namespace manava::world

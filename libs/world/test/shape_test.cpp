@@ -1,0 +1,65 @@
+#include "manava/world/shape.h"
+
+#include <gtest/gtest.h>
+
+#include "manava/core/error.h"
+
+namespace manava::world {
+namespace {
+
+TEST(Shape, RotatedBoxAabbIsExact) {
+  // A 2 x 1 x 1 box turned 90 degrees about z spans 1 in x and 2 in y.
+  const Aabb b = shapeAabb(Box{Vec3(2, 1, 1)}, makePose(Vec3(1, 0, 0), Vec3(0, 0, deg2rad(90))));
+  EXPECT_NEAR(b.min.x(), 0.5, 1e-12);
+  EXPECT_NEAR(b.max.x(), 1.5, 1e-12);
+  EXPECT_NEAR(b.min.y(), -1.0, 1e-12);
+  EXPECT_NEAR(b.max.y(), 1.0, 1e-12);
+}
+
+TEST(Shape, LyingCylinderAabb) {
+  // Axis along x after a 90 degree pitch: length 1 in x, diameter 0.2 in y and z.
+  const Aabb b = shapeAabb(Cylinder{0.1, 1.0}, makePose(Vec3::Zero(), Vec3(0, deg2rad(90), 0)));
+  EXPECT_NEAR(b.size().x(), 1.0, 1e-9);
+  EXPECT_NEAR(b.size().y(), 0.2, 1e-9);
+  EXPECT_NEAR(b.size().z(), 0.2, 1e-9);
+}
+
+TEST(Shape, TessellationStaysInsideBounds) {
+  for (const Shape& s : {Shape{Box{Vec3(0.3, 0.2, 0.1)}}, Shape{Cylinder{0.05, 0.2}}, Shape{Sphere{0.1}}}) {
+    const TriMesh m = tessellate(s, 16);
+    ASSERT_FALSE(m.triangles.empty());
+    const Aabb exact = shapeAabb(s, Pose::Identity());
+    const Aabb mb = m.bounds();
+    EXPECT_TRUE((mb.min.array() >= exact.min.array() - 1e-6).all()) << shapeKind(s);
+    EXPECT_TRUE((mb.max.array() <= exact.max.array() + 1e-6).all()) << shapeKind(s);
+  }
+}
+
+TEST(Shape, ConvexHullOfCubeCornersAndInteriorPoints) {
+  std::vector<Vec3f> pts;
+  for (int i = 0; i < 8; ++i) pts.emplace_back((i & 1) ? 1.f : 0.f, (i & 2) ? 1.f : 0.f, (i & 4) ? 1.f : 0.f);
+  pts.emplace_back(0.5f, 0.5f, 0.5f);
+  pts.emplace_back(0.2f, 0.7f, 0.4f);
+  const TriMesh hull = convexHull(pts);
+  EXPECT_EQ(hull.vertices.size(), 8u);   // interior points dropped
+  EXPECT_EQ(hull.triangles.size(), 12u); // 6 faces, 2 triangles each
+}
+
+TEST(Shape, MeshLoadsWithScale) {
+  const auto m = loadMesh(MANAVA_DATA_DIR "/meshes/trashbin.obj", Vec3(2, 2, 1));
+  const Aabb b = m->bounds();
+  EXPECT_NEAR(b.size().x(), 0.6, 1e-4);  // radius 0.15 scaled by 2
+  EXPECT_NEAR(b.size().z(), 0.35, 1e-4);
+}
+
+TEST(Shape, UnreadableMeshNamesTheFile) {
+  try {
+    loadMesh("/nonexistent/thing.obj", Vec3::Ones());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/thing.obj"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace manava::world
