@@ -1,0 +1,16 @@
+# Semantics of the PR2-like robot (pr2.urdf): see docs/scene-format.md "Robot models".
+# Angles in degrees, lengths in metres.
+name: pr2
+# Head camera just in front of the sensor head, looking along +x (z up).
+eye: {link: head_camera_link, xyz: [0, 0, 0], rpy: [0, 0, 0]}
+# PR2 field of view 100 x 75 deg: original_code_parameters.md §2 (PR2 from 2012-11; vertical = 0.75 x horizontal).
+fov: {horizontal: 100, vertical: 75}
+arms:
+  - {side: right, shoulder: r_shoulder_mount_link, hand: r_gripper_tool_frame}
+  - {side: left, shoulder: l_shoulder_mount_link, hand: l_gripper_tool_frame}
+neck: {pan: head_pan, tilt: head_tilt}
+# No torso yaw or lean: the PR2 torso only lifts (torso_lift).
+mobile_base: true
+can_stand: false
+gripper: parallel
+upper_torso_links: [torso_lift_link, head_pan_link, head_tilt_link, r_shoulder_pan_link, l_shoulder_pan_link]
