@@ -1,0 +1,114 @@
+// The rule set of the socially-aware planner as data (thesis §6.2.2–§6.2.3; spec ch06 §3, §15):
+// S.1–S.4 social conventions, P.1–P.3 proximity regions, C.1–C.3 clearance, traffic side,
+// group thresholds and the unwanted-behaviour weights W1..W10. Loaded from data/navigation/rules.yaml.
+#pragma once
+
+#include <array>
+#include <filesystem>
+
+#include "manava/core/math.h"
+#include "manava/core/yaml_input.h"
+#include "manava/navigation/structure.h"
+
+namespace manava::navigation {
+
+/// Which side pedestrians keep to. Mirrors S.1, S.2 and S.3 (spec §3.1).
+enum class TrafficSide { kRight, kLeft };
+
+/// A region around a person in the person frame H (x along the heading, y to the left), metres:
+/// a front semi-ellipse (semi-axes front × left/right) and a rear one (back × left/right).
+/// Left and right may differ (group regions, spec §8).
+struct RegionShape {
+  double front_m = 1.0;
+  double back_m = 1.0;
+  double left_m = 1.0;
+  double right_m = 1.0;
+  /// True when p_H (person frame) lies inside or on the boundary.
+  bool contains(const Vec2& p_H) const;
+  RegionShape grown(double front, double back, double left, double right) const {
+    return {front_m + front, back_m + back, left_m + left, right_m + right};
+  }
+};
+
+/// Hall zones used by P.1–P.3 and the metrics (spec §3.2; numbers from §15).
+enum class Zone { kIntimate = 0, kPersonal = 1, kSocial = 2, kOutside = 3 };
+const char* toString(Zone z);
+
+/// Proximity regions (spec §3.2 table): intimate ≈ 0.45 m; personal 1.2 m in front (the minimum
+/// social distance) and 0.7 m at the side (the comfortable lateral passing distance); social
+/// 3.5 m in front (the maximum social distance). Rear and social-side sizes are GAPs → INTERP.
+struct ProximityParams {
+  RegionShape intimate{0.45, 0.45, 0.45, 0.45};
+  RegionShape personal{1.2, 0.5, 0.7, 0.7};
+  RegionShape social{3.5, 1.0, 1.5, 1.5};
+  double side_span_deg = 100.0;  ///< "slightly beyond 90°": sectors beyond this angle from the heading are rear
+  /// Zone of p_H in the person frame; the innermost region containing it.
+  Zone zoneOf(const Vec2& p_H) const;
+};
+
+/// The robot's body and motion limits (spec §13 "Robot state"; speed range 0.5–1 m/s, §15).
+struct RobotParams {
+  double radius_m = 0.3;        ///< disc footprint
+  double margin_m = 0.1;        ///< safety margin added to C-rule distances
+  double nominal_speed_mps = 0.7;
+  double max_speed_mps = 1.0;
+  double max_accel_mps2 = 1.0;
+  double max_turn_rate_rps = 2.0;
+};
+
+/// Group detection (spec §8; thresholds are GAPs, INTERP values).
+struct GroupParams {
+  double link_distance_m = 1.2;   ///< each member within personal space of another
+  double max_speed_diff_mps = 0.3;
+  double max_heading_diff_deg = 30.0;
+  double moving_speed_mps = 0.2;  ///< slower counts as standing
+};
+
+/// Enable flags for each rule, so scenarios can switch rules off one at a time.
+struct RuleSwitches {
+  bool s1 = true, s2 = true, s3 = true, s4 = true;
+  bool p1 = true, p2 = true, p3 = true;
+  bool c1 = true, c2 = true, c3 = true;
+};
+
+/// Unwanted-behaviour weights of thesis Fig. 6.15 (spec §10.3), W1..W10 in this order:
+/// I side narrow, I side open, I front narrow, I front open, II human moving, II human standing,
+/// III behind narrow, III behind open, III front narrow, III front open.
+using DiscomfortWeights = std::array<double, 10>;
+inline constexpr DiscomfortWeights kThesisWeights{1, 2, 4, 3, 3, 1, 4, 3, 2, 1};
+
+/// All rules and their parameters. The C-rule distances derive from the robot size only
+/// (spec §3.3 INTERP): d2 = r + m, d1 = d3 = 2 (r + m).
+struct RuleSet {
+  TrafficSide traffic = TrafficSide::kRight;
+  RuleSwitches enabled;
+  RobotParams robot;
+  ProximityParams proximity;
+  GroupParams groups;
+  StructureParams structure;
+  double s1_fraction = 0.75;        ///< S.1 target along the IBL from its left end: middle of the right half (spec §9.2)
+  double s4_clearance_m = 1.2;      ///< S.4: distance kept from an occluding corner (personal-space front, spec §9.2 INTERP)
+  double pass_margin_m = 0.15;      ///< extra lateral room beyond personal space + robot radius when passing
+  double trigger_range_m = 8.0;     ///< humans farther than this are not reasoned about (spec §6 GAP → INTERP 5–8 m)
+  double prediction_horizon_s = 10.0;  ///< linear prediction horizon
+  int max_static_iterations = 6;    ///< cap of the IBL fixed point (the thesis converged in 2–3)
+  int max_dynamic_iterations = 6;   ///< cap of Algorithm .3 rounds
+  DiscomfortWeights weights = kThesisWeights;
+
+  double d1() const { return 2.0 * (robot.radius_m + robot.margin_m); }
+  double d2() const { return robot.radius_m + robot.margin_m; }
+  double d3() const { return 2.0 * (robot.radius_m + robot.margin_m); }
+  /// +1 for right-hand traffic, -1 for left: the side sign used to mirror S.1–S.3.
+  double sideSign() const { return traffic == TrafficSide::kRight ? 1.0 : -1.0; }
+  /// Lateral distance (person centre to robot centre) the planner keeps when passing.
+  double passingOffset() const { return proximity.personal.left_m + robot.radius_m + pass_margin_m; }
+};
+
+/// Reads a rule set; every key is optional (defaults above) but unknown keys are errors.
+/// @throws InputError with file, line and key for bad values.
+RuleSet ruleSetFromYaml(const YamlValue& doc);
+RuleSet loadRuleSet(const std::filesystem::path& path);
+/// The bundled data/navigation/rules.yaml, or the built-in defaults when it is absent.
+RuleSet defaultRuleSet();
+
+}  // namespace manava::navigation

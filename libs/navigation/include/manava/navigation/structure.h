@@ -1,0 +1,91 @@
+// Environment structure for the socially-aware planner (thesis §6.2.1; spec ch06 §2):
+// distance transform, discrete Voronoi diagram, interesting cells and their boundary lines (IBLs)
+// with clearance and topological labels, and the local update for a previously unknown obstacle.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "manava/core/math.h"
+#include "manava/navigation/grid_map.h"
+
+namespace manava::navigation {
+
+/// Static topological label of an IBL (spec §2.3). Path-dependent labels (corridor entry/exit,
+/// inactive, processed) are assigned by the planner (Algorithm .2).
+enum class IblKind : std::uint8_t { kWide, kNarrow, kDoor, kCorridor };
+const char* toString(IblKind k);
+
+/// Parameters of the structure extraction. The thesis gives no numbers (spec §15 "GAP"); the
+/// defaults are the spec §2.2/§2.3 interpretations, documented per field.
+struct StructureParams {
+  double ic_angle_tolerance_deg = 20.0;  ///< |∠P1 C P2 − 180°| bound for an interesting cell (spec §2.2 step 3: 10–20°)
+  double voronoi_min_angle_deg = 90.0;   ///< two nearest sites count as "different" beyond this angle (spec §2.2 step 2)
+  double ibl_spacing_m = 0.6;            ///< thinning: no two IBL midpoints closer than this (spec §2.2 step 5)
+  double narrow_width_m = 2.5;           ///< T_narrow: IBLs shorter than this are narrow (spec §2.3, GAP → 2.5 m)
+  double corridor_min_length_m = 3.0;    ///< L_min: a run of parallel narrow IBLs this long is a corridor
+  double corridor_parallel_deg = 15.0;   ///< IBLs of one corridor differ by less than this in direction
+  double door_probe_m = 1.0;             ///< a door has wide space this far on both sides
+  double corner_window_m = 0.25;         ///< half-size of the window that tests an IBL end for a convex (occluding) corner
+};
+
+/// Distance of every cell to the nearest blocked cell and that cell (the "site").
+/// Blocked = occupied or unknown. Computed by an 8-neighbour brushfire that propagates nearest
+/// sites (Euclidean to the propagated site, ≤ about 1 cell error in rare configurations).
+struct DistanceField {
+  int width = 0;
+  int height = 0;
+  double resolution = 0.05;
+  std::vector<float> dist_m;   ///< metres from the cell centre to the nearest site centre; 0 on blocked cells
+  std::vector<std::int32_t> site;  ///< index of the nearest blocked cell, -1 when the grid has none
+};
+
+/// One interesting boundary line (IBL): the segment P1P2 between the two opposite nearest
+/// obstacle points of an interesting cell, trimmed to the obstacle surfaces. Frame M, metres.
+struct Ibl {
+  int id = 0;
+  Vec2 p1_M = Vec2::Zero();
+  Vec2 p2_M = Vec2::Zero();
+  Vec2 mid_M = Vec2::Zero();
+  double length_m = 0.0;        ///< the local clearance (spec §2.1)
+  IblKind kind = IblKind::kWide;
+  bool p1_convex_corner = false;  ///< end P1 lies on a convex (occluding) wall corner (for S.4)
+  bool p2_convex_corner = false;
+  int component = -1;            ///< id of the corridor run this IBL belongs to (kCorridor only)
+};
+
+/// Everything the planner needs about the static environment.
+/// Invalidated (must be rebuilt or updated) when the grid changes.
+struct Structure {
+  DistanceField field;
+  std::vector<std::uint8_t> voronoi;  ///< 1 for Voronoi cells, per grid index
+  std::vector<std::uint8_t> interesting;  ///< 1 for interesting cells
+  std::vector<Ibl> ibls;
+  std::vector<std::int32_t> ibl_at;   ///< IBL id rasterized per cell (4-connected lines), -1 elsewhere
+  StructureParams params;
+
+  /// Clearance (metres) of a metric point: distance to the nearest blocked cell, 0 outside the grid.
+  double clearance(const OccupancyGrid& grid, const Vec2& p_M) const;
+};
+
+/// Full distance transform of `grid`.
+DistanceField computeDistanceField(const OccupancyGrid& grid);
+
+/// Builds distance field, Voronoi cells, ICs, thinned and labelled IBLs.
+/// Complexity O(N log N) in the number of cells.
+Structure buildStructure(const OccupancyGrid& grid, const StructureParams& params = {});
+
+/// Local update after cells became occupied (a previously unknown obstacle, spec §2.4/§7):
+/// `grid` already contains the new cells, listed in `new_blocked`. Distances are lowered by a
+/// brushfire started at the new cells only, and Voronoi/IC/IBLs are rebuilt inside the window
+/// of cells whose distance changed, grown by `window_margin_m`. Returns that window as
+/// [lo, hi] cells. Removing obstacles needs a full rebuild.
+struct CellWindow {
+  Cell lo;
+  Cell hi;
+  bool empty() const { return lo.x > hi.x || lo.y > hi.y; }
+};
+CellWindow updateStructureLocal(Structure& s, const OccupancyGrid& grid, const std::vector<Cell>& new_blocked,
+                                double window_margin_m = 1.0);
+
+}  // namespace manava::navigation
