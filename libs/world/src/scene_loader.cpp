@@ -1,6 +1,8 @@
 // Scene YAML -> Scene. Parse and validate every entry, collecting all problems, then build.
 #include "manava/world/scene_loader.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <map>
 
@@ -49,6 +51,8 @@ Shape readShape(const YamlValue& v, const std::filesystem::path& base_dir) {
   }
   const YamlValue f = m.at("file");
   const std::filesystem::path path = base_dir / f.asString();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) f.fail("a readable mesh file", "'" + f.asString() + "' (no such file)");
   try {
     return MeshShape{loadMesh(path, scale), path.string()};
   } catch (const InputError& e) {
@@ -99,8 +103,7 @@ void applyJoints(const YamlValue& joints, Agent& a) {
     if (jt.type != JointType::Continuous && (value < jt.lower - 1e-9 || value > jt.upper + 1e-9)) {
       const bool deg = jt.type != JointType::Prismatic;
       const double k = deg ? 180.0 / kPi : 1.0;
-      jv.fail("a value within the joint limits [" + std::to_string(jt.lower * k) + ", " + std::to_string(jt.upper * k) +
-                  "]" + (deg ? " deg" : " m"),
+      jv.fail(fmt::format("a value within the joint limits [{:g}, {:g}] {}", jt.lower * k, jt.upper * k, deg ? "deg" : "m"),
               jv.describe());
     }
     a.q[jt.q_index] = value;
@@ -133,10 +136,16 @@ AgentEntry readAgent(const YamlValue& v, const std::filesystem::path& base_dir,
     try {
       a.model = loadRobotModel(m.asString(), base_dir);
     } catch (const InputError& e) {
-      // Re-anchor at the scene key so the user sees which line named the model.
+      const InputIssue& inner = e.issues().front();
+      // A malformed URDF/YAML is reported where it is broken (its own file and line); an unknown
+      // name or a missing file is reported at the scene key that named it.
+      const bool in_model_file = inner.key != "model";
+      if (in_model_file) throw;
       std::string names;
       for (const auto& n : builtinRobotNames()) names += (names.empty() ? "" : ", ") + n;
-      m.fail("a built-in robot (" + names + ") or a readable URDF path", "'" + m.asString() + "' (" + e.what() + ")");
+      const bool missing_file = inner.got.find("no such file") != std::string::npos;
+      m.fail("a built-in robot (" + names + ") or a readable URDF path",
+             "'" + m.asString() + "'" + (missing_file ? " (no such file)" : ""));
     }
   }
   a.q = a.model->kinematics.neutral();
@@ -168,7 +177,9 @@ Workspace readWorkspace(const YamlValue& v) {
   w.max = v.at("max").asVec3();
   if (auto c = v.find("cell")) w.cell = c->asPositive();
   for (int i = 0; i < 3; ++i)
-    if (!(w.max[i] > w.min[i])) v.at("max").fail("max > min on every axis", v.at("max").describe());
+    if (!(w.max[i] > w.min[i]))
+      v.at("max").fail(fmt::format("max > min on every axis (min is [{:g}, {:g}, {:g}])", w.min.x(), w.min.y(), w.min.z()),
+                       fmt::format("[{:g}, {:g}, {:g}]", w.max.x(), w.max.y(), w.max.z()));
   if (w.cellCount() > kMaxWorkspaceCells) {
     v.fail("a workspace of at most " + std::to_string(kMaxWorkspaceCells) + " cells (enlarge cell or shrink the box)",
            std::to_string(w.cellCount()) + " cells");
