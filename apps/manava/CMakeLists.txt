@@ -10,3 +10,10 @@ foreach(layer world perspective situation affordance navigation guide)
     target_compile_definitions(manava PRIVATE MANAVA_HAS_${LAYER_UP}=1)
   endif()
 endforeach()
+
+# End-to-end tests of the binary: exit codes, outputs, no partial files.
+manava_test(cli_test SOURCES test/cli_test.cpp DEPS manava::core nlohmann_json::nlohmann_json LABELS unit)
+if(TARGET cli_test)
+  add_dependencies(cli_test manava)
+  target_compile_definitions(cli_test PRIVATE MANAVA_EXE="$<TARGET_FILE:manava>")
+endif()

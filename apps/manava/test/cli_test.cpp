@@ -1,0 +1,108 @@
+// Runs the `manava` binary as a user would and checks exit codes and written files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "manava/core/file_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(MANAVA_EXE) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path tempDir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("manava-cli-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+const std::string kScenes = MANAVA_DATA_DIR "/scenes/";
+const std::string kBad = MANAVA_TEST_DIR "/../../libs/world/test/bad_scenes/";
+
+TEST(Cli, VersionAndHelp) {
+  const CliRun v = run("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.out.find("manava 0."), std::string::npos);
+  const CliRun h = run("scene --help");
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.out.find("check"), std::string::npos);
+}
+
+TEST(Cli, SceneCheckGoodAndBad) {
+  const CliRun good = run("scene check " + kScenes + "table-two-humans-pr2.yaml");
+  EXPECT_EQ(good.code, 0) << good.out;
+  EXPECT_NE(good.out.find("180000 cells"), std::string::npos) << good.out;
+  EXPECT_NE(good.out.find("pr2"), std::string::npos);
+  const CliRun bad = run("scene check " + kBad + "box_zero_size.yaml");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("key 'objects[0].shape.box[1]': expected a number > 0, got '0'"), std::string::npos) << bad.out;
+  const CliRun missing = run("scene check /no/such/scene.yaml");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("/no/such/scene.yaml"), std::string::npos);
+}
+
+TEST(Cli, UnknownOptionIsBadInput) {
+  EXPECT_EQ(run("scene check --frobnicate x.yaml").code, 2);
+  EXPECT_EQ(run("no-such-command").code, 2);
+}
+
+TEST(Cli, SceneShowJsonHasStableKeys) {
+  const CliRun r = run("scene show --json " + kScenes + "table-two-humans-pr2.yaml");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["name"], "table-two-humans-pr2");
+  EXPECT_EQ(j["workspace"]["cells"], 180000);
+  ASSERT_EQ(j["agents"].size(), 3u);
+  const auto& h1 = j["agents"][0];
+  EXPECT_EQ(h1["id"], "human1");
+  ASSERT_TRUE(h1["frames"].contains("eye"));
+  ASSERT_TRUE(h1["frames"].contains("right_hand"));
+  // A seated 1.75 m human's eyes are clearly above the 0.73 m table and below standing height.
+  const double eye_z = h1["frames"]["eye"]["xyz"][2];
+  EXPECT_GT(eye_z, 1.0);
+  EXPECT_LT(eye_z, 1.4);
+  const auto& box = j["entities"][1];
+  EXPECT_EQ(box["id"], "box");
+  EXPECT_NEAR(box["aabb"]["max"][2].get<double>(), 0.98, 1e-9);
+}
+
+TEST(Cli, DemoWritesJsonAndReport) {
+  const fs::path out = tempDir("demo");
+  const CliRun r = run("demo --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_TRUE(fs::exists(out / "demo.json"));
+  ASSERT_TRUE(fs::exists(out / "report.md"));
+  const auto j = nlohmann::json::parse(manava::readTextFile(out / "demo.json"));
+  EXPECT_EQ(j["sections"]["scene"]["name"], "table-two-humans-pr2");
+  fs::remove_all(out);
+}
+
+TEST(Cli, DemoOnBadSceneWritesNothing) {
+  const fs::path out = tempDir("demo-bad");
+  const CliRun r = run("demo --out " + out.string() + " --scene " + kBad + "pose_nan.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(fs::exists(out / "demo.json"));
+  EXPECT_FALSE(fs::exists(out / "report.md"));
+}
+
+}  // namespace
