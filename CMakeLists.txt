@@ -46,8 +46,10 @@ set(MANAVA_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
 set(MANAVA_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
 
 # Layers, lowest first: each may only depend on those listed before it (see docs/ARCHITECTURE.md).
+# MANAVA_SKIP_LAYERS: layers to leave out (e.g. "navigation;guide" to embed only the 3D engine).
+set(MANAVA_SKIP_LAYERS "" CACHE STRING "Layers not to build")
 foreach(layer core world perspective situation affordance navigation guide)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/libs/${layer}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/libs/${layer}/CMakeLists.txt AND NOT layer IN_LIST MANAVA_SKIP_LAYERS)
     add_subdirectory(libs/${layer})
   endif()
 endforeach()

@@ -37,7 +37,9 @@ Runner setupDemo(CLI::App& sub) {
   auto scene_file = std::make_shared<std::string>(world::defaultScenePath().string());
   sub.add_option("--out", *out, "output folder for demo.json and report.md")->capture_default_str();
   sub.add_option("--scene", *scene_file, "scene to run on (default: the bundled two-humans-and-PR2 table)");
-  return [out, scene_file]() {
+  auto as_json = std::make_shared<bool>(false);
+  sub.add_flag("--json", *as_json, "print demo.json to stdout instead of the text report");
+  return [out, scene_file, as_json]() {
     const world::Scene scene = world::loadScene(*scene_file);
     auto sections = demoSections();
     std::stable_sort(sections.begin(), sections.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
@@ -46,15 +48,21 @@ Runner setupDemo(CLI::App& sub) {
     const DemoContext ctx{scene, *out};
     for (const auto& spec : sections) {
       DemoSection s = spec.run(ctx);
-      std::printf("== %s\n%s\n", s.title.c_str(), s.text.c_str());
-      std::fflush(stdout);
+      if (!*as_json) {
+        std::printf("== %s\n%s\n", s.title.c_str(), s.text.c_str());
+        std::fflush(stdout);
+      }
       report += "\n## " + s.title + "\n\n```\n" + s.text + "```\n";
       json["sections"][spec.key] = std::move(s.json);
     }
     // Written only after every section succeeded: a failing run leaves no partial output.
     writeFileAtomic(std::filesystem::path(*out) / "demo.json", json.dump(2) + "\n");
     writeFileAtomic(std::filesystem::path(*out) / "report.md", report);
-    std::printf("wrote %s/demo.json and %s/report.md\n", out->c_str(), out->c_str());
+    if (*as_json) {
+      std::printf("%s\n", json.dump(2).c_str());
+    } else {
+      std::printf("wrote %s/demo.json and %s/report.md\n", out->c_str(), out->c_str());
+    }
     return 0;
   };
 }

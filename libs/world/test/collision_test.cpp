@@ -55,3 +55,61 @@ TEST(CollisionWorld, UpdateAfterMove) {
 
 }  // namespace
 }  // namespace manava::world
+
+namespace manava::world {
+namespace {
+
+TEST(CollisionWorld, SeatedHumanLeaningIntoTheTableHitsItWithTheUpperTorso) {
+  // Seated 0.35 m from the table edge (table top at 0.73 m): upright the upper torso is clear, leaning
+  // forward 80 degrees brings the chest down onto the table top.
+  Scene s = testing::sceneFromText(R"(
+name: lean
+objects:
+  - {id: table, type: furniture, shape: {box: [1.2, 0.8, 0.73]}, pose: {xyz: [0, 0, 0.365]}}
+agents:
+  - {id: h, type: human, posture: sitting, height: 1.75, pose: {xyz: [0.95, 0, 0], rpy: [0, 0, 180]}}
+)");
+  const CollisionWorld cw(s);
+  const AgentId h(0);
+  const Agent& a = s.agent(h);
+  const auto& upper = a.model->semantics.upper_torso_links;
+  EXPECT_FALSE(cw.agentCollides(s, h, a.X_WL, upper));
+  Eigen::VectorXd q = a.q;
+  const auto& kin = a.model->kinematics;
+  q[kin.joints[kin.jointIndex("waist_pitch")].q_index] = deg2rad(60);
+  std::vector<Pose> X;
+  forwardKinematics(kin, a.X_WB, q, X);
+  const auto contacts = cw.agentContacts(s, h, X, upper);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(s.entity(contacts[0]).name, "table");
+  // The agent's own body never counts as an obstacle, and an ignored entity is absent.
+  EXPECT_FALSE(cw.agentCollides(s, h, X, upper, CollisionRequest{{*s.findEntity("table")}, false}));
+}
+
+TEST(CollisionWorld, SelfCollisionWhenAHandIsPushedIntoTheTorso) {
+  Scene s = testing::sceneFromText(R"(
+name: self
+agents:
+  - {id: h, type: human, posture: standing, height: 1.75, pose: {xyz: [0, 0, 0]}}
+)");
+  const CollisionWorld cw(s);
+  const Agent& a = s.agent(AgentId(0));
+  EXPECT_FALSE(cw.selfCollides(s, AgentId(0), a.X_WL));  // the reference posture is allowed
+  // Bend the right elbow fully and swing the upper arm across the chest.
+  const auto& kin = a.model->kinematics;
+  Eigen::VectorXd q = a.q;
+  auto set = [&](const char* j, double deg) {
+    const int idx = kin.jointIndex(j);
+    ASSERT_GE(idx, 0) << j;
+    q[kin.joints[idx].q_index] = std::clamp(deg2rad(deg), kin.joints[idx].lower, kin.joints[idx].upper);
+  };
+  set("r_shoulder_yaw", 90);
+  set("r_shoulder_pitch", -90);
+  set("r_elbow", 140);
+  std::vector<Pose> X;
+  forwardKinematics(kin, a.X_WB, q, X);
+  EXPECT_TRUE(cw.selfCollides(s, AgentId(0), X));
+}
+
+}  // namespace
+}  // namespace manava::world
