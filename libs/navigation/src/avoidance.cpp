@@ -57,48 +57,47 @@ std::vector<Vec2> SocialPlanner::avoidanceMilestones(const Conflict& c, const st
   const double hh = h.heading(R.groups.moving_speed_mps);
   const double t_pass = c.time_s;
   const Vec2 hp = h.predict(t_pass);
-  // Lateral offset: personal extent on that side + robot radius + margin, limited by the room (C.1).
-  const double extent = choice.side > 0 ? personal.left_m : personal.right_m;
-  const double want = extent + R.robot.radius_m + R.pass_margin_m;
-  const double room = lateralRoom(hp, hh, choice.side) - R.robot.radius_m - R.robot.margin_m;
-  const double lat = choice.side * std::max(std::min(want, room), h.radius_m + R.robot.radius_m + 0.05);
-  // Where the robot comes from and goes to, in the predicted person frame.
   PersonState at_pass = h;
   at_pass.p_M = hp;
-  const std::vector<double> arc = detail::cumulative(path);
+  // Relative motion of the robot in the person frame: the robot passes the person across u, at an
+  // offset along ±n. Head-on and overtaking have u along the person's axis, so ±n is their
+  // left/right (S.2/S.3/P.3 decide); crossing a standing person, ±n is front/back and the side
+  // of the current path (least detour) is kept.
   const double v = R.robot.nominal_speed_mps;
-  auto localAt = [&](double t) {
-    std::size_t i = 0;
-    while (i + 1 < path.size() && arc[i] / v < t) ++i;
-    PersonState p = h;
-    p.p_M = h.predict(t);
-    return p.toLocal(path[i], R.groups.moving_speed_mps);
-  };
-  const Vec2 before = localAt(std::max(0.0, t_pass - 2.0));
-  const Vec2 after = localAt(t_pass + 2.0);
-  const bool from_front = before.x() >= after.x();
-  const double fx = personal.front_m;
-  const double bx = personal.back_m + R.robot.radius_m;
-  std::vector<double> xs = from_front ? std::vector<double>{fx, 0.0, -bx} : std::vector<double>{-bx, 0.0, fx};
-  // Relative longitudinal speed (person frame): converts relative x into the time it is reached.
   const Vec2 rdir = dir.norm() > 1e-9 ? Vec2(dir.normalized()) : Vec2(1.0, 0.0);
   const Vec2 vrel_M = v * rdir - h.v_M;
-  const double vx = std::cos(hh) * vrel_M.x() + std::sin(hh) * vrel_M.y();
-  const double x_pass = at_pass.toLocal(path[k], R.groups.moving_speed_mps).x();
+  const double ch = std::cos(hh), sh = std::sin(hh);
+  Vec2 u(ch * vrel_M.x() + sh * vrel_M.y(), -sh * vrel_M.x() + ch * vrel_M.y());
+  const double vrel = u.norm();
+  u = vrel > 1e-6 ? Vec2(u / vrel) : Vec2(-1.0, 0.0);
+  Vec2 n(-u.y(), u.x());
+  const Vec2 q_pass = at_pass.toLocal(path[k], R.groups.moving_speed_mps);
+  if (std::abs(n.y()) >= std::abs(n.x())) {
+    if (n.y() * choice.side < 0) n = -n;
+  } else if (q_pass.dot(n) < 0) {
+    n = -n;
+  }
+  // Offset: the personal region's extent along n + robot radius + margin, limited by the room (C.1).
+  auto extentAlong = [&](const Vec2& d) {
+    const double a = d.x() >= 0 ? personal.front_m : personal.back_m;
+    const double b = d.y() >= 0 ? personal.left_m : personal.right_m;
+    return 1.0 / std::sqrt((d.x() / a) * (d.x() / a) + (d.y() / b) * (d.y() / b));
+  };
+  const double want = extentAlong(n) + R.robot.radius_m + R.pass_margin_m;
+  const Vec2 n_M = toWorld(Vec2::Zero(), hh, n);
+  const double room = lateralRoom(hp, std::atan2(n_M.y(), n_M.x()) - kPi / 2, 1.0) - R.robot.radius_m - R.robot.margin_m;
+  const double off = std::max(std::min(want, room), h.radius_m + R.robot.radius_m + 0.05);
+  // Before / beside / after points along u, reached at times given by the relative speed.
+  const double a = std::max(personal.front_m, 1.0);
   std::vector<Vec2> pts;
-  for (double x : xs) {
-    double t = t_pass;
-    if (std::abs(vx) > 0.2) t = std::max(0.0, t_pass + (x - x_pass) / vx);
-    if (t < 0.3) continue;  // already there: nothing to steer towards
-    Vec2 p = toWorld(h.predict(t), hh, {x, lat});
-    // C-rules first: slide towards the person until the robot fits, else drop the point.
+  for (double sk : {-a, 0.0, a}) {
+    const double t = vrel > 0.2 ? std::max(0.0, t_pass + (sk - q_pass.dot(u)) / vrel) : t_pass;
+    if (t < 0.3 && sk < 0) continue;  // already past the approach point
     bool ok = false;
+    Vec2 p;
     for (double shrink = 0.0; shrink <= 0.6 && !ok; shrink += 0.1) {
-      const Vec2 q = toWorld(h.predict(t), hh, {x, lat - choice.side * shrink});
-      if (structure_.clearance(grid_, q) >= R.d2()) {
-        p = q;
-        ok = true;
-      }
+      p = toWorld(h.predict(t), hh, (off - shrink) * n + sk * u);
+      ok = structure_.clearance(grid_, p) >= R.d2();  // C-rules first: come closer rather than hit a wall
     }
     if (ok && (p - robot).norm() > 0.3) pts.push_back(p);
   }

@@ -1,0 +1,68 @@
+// Robot controllers for the simulator: the socially-aware robot (plan + Algorithm .3 checks +
+// replanning) and the thesis's baselines in the same harness — plain shortest path, Voronoi
+// path, and the purely reactive robot (PRR, spec §10.3) that replans only when a point
+// collision is predicted, treating people as obstacles.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "manava/navigation/social_planner.h"
+#include "manava/navigation/simulator.h"
+
+namespace manava::navigation {
+
+/// Timing and tracking settings of the controllers.
+struct ControllerParams {
+  double check_period_s = 0.2;       ///< how often the path is checked against people
+  double min_replan_interval_s = 0.5;
+  double lookahead_m = 0.5;          ///< pure-pursuit lookahead
+  double turn_gain = 2.5;            ///< w = gain * heading error
+  double deviation_replan_m = 0.6;   ///< replan when the robot is this far off its path
+  double reactive_horizon_s = 4.0;   ///< PRR: look-ahead for point collisions
+  double reactive_collision_margin_m = 0.1;
+  double safety_stop_margin_m = 0.1; ///< stop when a person's body is this close ahead (all robots)
+  double plan_deadline_s = 0.5;
+};
+
+/// One controller class for the four planners (PlannerKind), so every robot in a comparison
+/// shares tracking, safety stop and obstacle handling and differs only in how it plans.
+class NavigationController : public RobotController {
+ public:
+  NavigationController(PlannerKind kind, const RuleSet& rules, ControllerParams params = {}, std::uint64_t seed = 1);
+
+  void reset(const WorldView& view, const Vec2& goal_M) override;
+  RobotCommand control(const WorldView& view, std::vector<SimEvent>& events) override;
+  const std::vector<double>& planTimesMs() const override { return plan_ms_; }
+  const std::vector<Vec2>& currentPath() const override { return path_; }
+
+  /// Results of every planning call (for the CLI's events and SVG).
+  const std::vector<PlanResult>& plans() const { return plans_; }
+  int replans() const { return replans_; }
+
+ private:
+  void replan(const WorldView& view, const std::string& reason, std::vector<SimEvent>& events, bool with_people);
+  std::vector<PersonState> visiblePeople(const WorldView& view) const;
+  std::vector<Vec2> remainingPath(const WorldView& view) const;
+  bool reactiveCollisionPredicted(const WorldView& view) const;
+  bool pathBlocked(const WorldView& view) const;
+  RobotCommand follow(const WorldView& view);
+
+  PlannerKind kind_;
+  RuleSet rules_;
+  ControllerParams params_;
+  std::uint64_t seed_;
+  std::unique_ptr<SocialPlanner> planner_;
+  Vec2 goal_ = Vec2::Zero();
+  std::vector<Vec2> path_;
+  std::size_t progress_ = 0;
+  double last_check_ = -1e9;
+  double last_replan_ = -1e9;
+  bool waiting_ = false;
+  int replans_ = 0;
+  std::vector<double> plan_ms_;
+  std::vector<PlanResult> plans_;
+  std::vector<SimEvent> pending_;
+};
+
+}  // namespace manava::navigation

@@ -1,0 +1,249 @@
+#include "manava/navigation/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "path_util.h"
+
+namespace manava::navigation {
+
+std::vector<TrajectorySample> resample(const std::vector<TrajectorySample>& tr, double dt) {
+  if (tr.size() < 2) return tr;
+  std::vector<TrajectorySample> out;
+  std::size_t j = 0;
+  for (double t = tr.front().t_s; t <= tr.back().t_s + 1e-9; t += dt) {
+    while (j + 2 < tr.size() && tr[j + 1].t_s < t) ++j;
+    const TrajectorySample& a = tr[j];
+    const TrajectorySample& b = tr[j + 1];
+    const double u = std::clamp((t - a.t_s) / std::max(1e-12, b.t_s - a.t_s), 0.0, 1.0);
+    TrajectorySample s = u < 0.5 ? a : b;
+    s.t_s = t;
+    s.p_M = (1 - u) * a.p_M + u * b.p_M;
+    s.v_M = (1 - u) * a.v_M + u * b.v_M;
+    s.active = a.active && b.active;
+    out.push_back(s);
+  }
+  return out;
+}
+
+namespace {
+
+PersonState personAt(const TrajectorySample& s, double radius) {
+  PersonState p;
+  p.p_M = s.p_M;
+  p.v_M = s.v_M;
+  p.facing_rad = s.heading_rad;
+  p.radius_m = radius;
+  return p;
+}
+
+bool narrowAt(const MetricsContext& c, const Vec2& p) {
+  return 2.0 * c.structure.clearance(c.map, p) < c.rules.structure.narrow_width_m;
+}
+
+double lateralRoom(const OccupancyGrid& g, const Vec2& p, double heading, double side) {
+  const Vec2 n = side * Vec2(-std::sin(heading), std::cos(heading));
+  for (double d = 0.0; d < 6.0; d += 0.5 * g.resolution()) {
+    if (g.blocked(g.cellAt(p + d * n))) return d;
+  }
+  return 6.0;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double idx = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(idx));
+  const auto hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+/// Per-person event pass over the run: zones, episodes, passes, surprise (spec §10.3 I–III).
+void personEvents(const MetricsContext& c, const std::vector<TrajectorySample>& robot,
+                  const std::vector<TrajectorySample>& person, double radius, Metrics& m,
+                  std::vector<double>& lateral) {
+  const RuleSet& R = c.rules;
+  const auto& W = R.weights;
+  const double dt = c.resample_dt_s;
+  const double moving = R.groups.moving_speed_mps;
+  Zone prev_zone = Zone::kOutside;
+  bool prev_visible = true;
+  bool have_prev = false;
+  Vec2 prev_local = Vec2::Zero();
+  const std::size_t n = std::min(robot.size(), person.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!person[k].active) {
+      have_prev = false;
+      prev_zone = Zone::kOutside;
+      continue;
+    }
+    const PersonState h = personAt(person[k], radius);
+    const Vec2 q = h.toLocal(robot[k].p_M, moving);
+    const Zone z = R.proximity.zoneOf(q);
+    if (z == Zone::kIntimate) m.intimate_time_s += dt;
+    if (z == Zone::kPersonal) m.personal_time_s += dt;
+    if (z == Zone::kSocial) m.social_time_s += dt;
+    const bool narrow = narrowAt(c, robot[k].p_M);
+    // I: one event per entry episode into personal or intimate space.
+    const bool inside = z == Zone::kIntimate || z == Zone::kPersonal;
+    const bool was_inside = prev_zone == Zone::kIntimate || prev_zone == Zone::kPersonal;
+    if (inside && !was_inside) {
+      const bool front = std::abs(std::atan2(q.y(), q.x())) < deg2rad(45.0);
+      ++m.discomfort.physical;
+      m.discomfort.weighted_physical += front ? (narrow ? W[2] : W[3]) : (narrow ? W[0] : W[1]);
+    }
+    // II: the robot becomes visible (line of sight, in the field of view) inside personal space.
+    const bool in_fov = std::abs(std::atan2(q.y(), q.x())) <= deg2rad(R.proximity.side_span_deg);
+    const bool visible = in_fov && lineOfSight(c.map, person[k].p_M, robot[k].p_M);
+    if (have_prev && visible && !prev_visible && inside) {
+      ++m.surprise_events;
+      ++m.discomfort.unexpected;
+      m.discomfort.weighted_unexpected += h.moving(moving) ? W[4] : W[5];
+    }
+    // Passes of a moving person: the robot's longitudinal coordinate changes sign nearby.
+    if (have_prev && h.moving(moving) && ((prev_local.x() > 0) != (q.x() > 0)) &&
+        (R.proximity.social.contains(q) || R.proximity.social.contains(prev_local))) {
+      ++m.passes;
+      lateral.push_back(std::abs(q.y()));
+      // Ideal side: the person's left in right-hand traffic, unless it lacked room (C-rules first).
+      double ideal = R.sideSign();
+      if (lateralRoom(c.map, h.p_M, h.heading(moving), ideal) - radius < R.d1()) ideal = -ideal;
+      const double actual = q.y() >= 0 ? 1.0 : -1.0;
+      if (actual == ideal) {
+        ++m.correct_side_passes;
+      } else {
+        const bool behind = prev_local.x() < 0;  // overtaking: the robot came from behind
+        ++m.discomfort.unintuitive;
+        m.discomfort.weighted_unintuitive += behind ? (narrow ? W[6] : W[7]) : (narrow ? W[8] : W[9]);
+      }
+    }
+    prev_zone = z;
+    prev_visible = visible;
+    prev_local = q;
+    have_prev = true;
+  }
+}
+
+int countCollisions(const MetricsContext& c, const SimResult& run, const std::vector<TrajectorySample>& robot,
+                    const std::vector<std::vector<TrajectorySample>>& people) {
+  const double rr = c.rules.robot.radius_m;
+  int count = 0;
+  bool in_contact = false;
+  for (std::size_t k = 0; k < robot.size(); ++k) {
+    bool contact = false;
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      if (k < people[i].size() && people[i][k].active &&
+          (people[i][k].p_M - robot[k].p_M).norm() < rr + run.person_radii[i]) contact = true;
+    }
+    // Static: any blocked cell centre inside the robot disc (true map).
+    const Cell lo = c.map.cellAt(robot[k].p_M - Vec2::Constant(rr));
+    const Cell hi = c.map.cellAt(robot[k].p_M + Vec2::Constant(rr));
+    for (int y = lo.y; y <= hi.y && !contact; ++y) {
+      for (int x = lo.x; x <= hi.x && !contact; ++x) {
+        if (c.map.blocked({x, y}) && (c.map.centre({x, y}) - robot[k].p_M).norm() < 0.9 * rr) contact = true;
+      }
+    }
+    if (contact && !in_contact) ++count;
+    in_contact = contact;
+  }
+  return count;
+}
+
+void motionMetrics(const std::vector<TrajectorySample>& robot, double dt, Metrics& m) {
+  std::vector<Vec2> p;
+  for (const auto& s : robot) p.push_back(s.p_M);
+  m.path_length_m = polylineLength(p);
+  double jerk = 0.0;
+  int nj = 0;
+  for (std::size_t k = 3; k < p.size(); ++k) {
+    const Vec2 j = (p[k] - 3.0 * p[k - 1] + 3.0 * p[k - 2] - p[k - 3]) / (dt * dt * dt);
+    jerk += j.norm();
+    ++nj;
+  }
+  m.mean_jerk_mps3 = nj ? jerk / nj : 0.0;
+  double turn = 0.0;
+  double last = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    const Vec2 d = p[k] - p[k - 1];
+    if (d.norm() < 0.02) continue;  // heading is undefined while (almost) standing
+    const double h = std::atan2(d.y(), d.x());
+    if (!std::isnan(last)) turn += std::abs(wrapAngle(h - last));
+    last = h;
+  }
+  m.path_irregularity_rad_per_m = m.path_length_m > 1e-9 ? turn / m.path_length_m : 0.0;
+}
+
+}  // namespace
+
+Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
+  Metrics m;
+  const double dt = c.resample_dt_s;
+  const std::vector<TrajectorySample> robot = resample(run.robot, dt);
+  std::vector<std::vector<TrajectorySample>> people;
+  for (const auto& tr : run.people) people.push_back(resample(tr, dt));
+  m.success = run.success;
+  m.time_to_goal_s = run.time_s;
+  motionMetrics(robot, dt, m);
+  m.shortest_length_m = c.shortest_length_m;
+  m.path_ratio = c.shortest_length_m > 1e-9 ? m.path_length_m / c.shortest_length_m : 0.0;
+  m.collisions = countCollisions(c, run, robot, people);
+  // Closest-person distance, centre to centre.
+  double min_d = std::numeric_limits<double>::infinity(), sum_d = 0.0;
+  int nd = 0;
+  for (std::size_t k = 0; k < robot.size(); ++k) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& tr : people) {
+      if (k < tr.size() && tr[k].active) best = std::min(best, (tr[k].p_M - robot[k].p_M).norm());
+    }
+    if (std::isfinite(best)) {
+      min_d = std::min(min_d, best);
+      sum_d += best;
+      ++nd;
+    }
+  }
+  m.min_person_distance_m = min_d;
+  m.mean_person_distance_m = nd ? sum_d / nd : std::numeric_limits<double>::infinity();
+  std::vector<double> lateral;
+  for (std::size_t i = 0; i < people.size(); ++i) personEvents(c, robot, people[i], run.person_radii[i], m, lateral);
+  if (!lateral.empty()) {
+    m.min_lateral_pass_m = *std::min_element(lateral.begin(), lateral.end());
+    double s = 0.0;
+    for (double l : lateral) s += l;
+    m.mean_lateral_pass_m = s / static_cast<double>(lateral.size());
+  }
+  // S.1 compliance: where the robot crossed narrow IBLs, in which half.
+  std::vector<Vec2> rp;
+  for (const auto& s : robot) rp.push_back(s.p_M);
+  const std::vector<Crossing> crossed = detail::extractCrossings(c.map, c.structure, detail::densify(rp, 0.5 * c.map.resolution()));
+  int right = 0;
+  for (const Crossing& x : crossed) {
+    const Ibl& l = c.structure.ibls[static_cast<std::size_t>(x.ibl)];
+    if (l.kind == IblKind::kWide) continue;
+    ++m.narrow_crossings;
+    const double frac = x.s_m / l.length_m;
+    if ((c.rules.traffic == TrafficSide::kRight) ? frac >= 0.5 : frac <= 0.5) ++right;
+  }
+  m.right_half_share = m.narrow_crossings ? static_cast<double>(right) / m.narrow_crossings : 1.0;
+  double sig = 0.0;
+  int ns = 0;
+  for (const SimEvent& e : run.events) {
+    if (e.type == "side_chosen") {
+      sig += e.distance_m;
+      ++ns;
+    }
+    if (e.type == "replan") ++m.replans;
+  }
+  m.signalling_distance_m = ns ? sig / ns : 0.0;
+  if (!run.plan_ms.empty()) {
+    double s = 0.0;
+    for (double t : run.plan_ms) s += t;
+    m.plan_ms_mean = s / static_cast<double>(run.plan_ms.size());
+    m.plan_ms_p95 = percentile(run.plan_ms, 0.95);
+    m.plan_ms_max = *std::max_element(run.plan_ms.begin(), run.plan_ms.end());
+  }
+  m.weighted_discomfort = m.discomfort.total();
+  return m;
+}
+
+}  // namespace manava::navigation
