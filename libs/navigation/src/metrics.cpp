@@ -247,3 +247,20 @@ Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
 }
 
 }  // namespace manava::navigation
+
+namespace manava::navigation {
+std::vector<std::pair<std::string, double>> metricFields(const Metrics& m) {
+  return {{"success", m.success ? 1.0 : 0.0}, {"collisions", m.collisions}, {"time_to_goal_s", m.time_to_goal_s},
+          {"path_length_m", m.path_length_m}, {"shortest_length_m", m.shortest_length_m}, {"path_ratio", m.path_ratio},
+          {"min_person_distance_m", m.min_person_distance_m}, {"mean_person_distance_m", m.mean_person_distance_m},
+          {"intimate_time_s", m.intimate_time_s}, {"personal_time_s", m.personal_time_s}, {"social_time_s", m.social_time_s},
+          {"passes", m.passes}, {"correct_side_passes", m.correct_side_passes}, {"min_lateral_pass_m", m.min_lateral_pass_m},
+          {"mean_lateral_pass_m", m.mean_lateral_pass_m}, {"narrow_crossings", m.narrow_crossings},
+          {"right_half_share", m.right_half_share}, {"signalling_distance_m", m.signalling_distance_m},
+          {"surprise_events", m.surprise_events}, {"mean_jerk_mps3", m.mean_jerk_mps3},
+          {"path_irregularity_rad_per_m", m.path_irregularity_rad_per_m}, {"plan_ms", m.plan_ms_mean},
+          {"plan_ms_p95", m.plan_ms_p95}, {"plan_ms_max", m.plan_ms_max}, {"replans", m.replans},
+          {"discomfort_physical", m.discomfort.weighted_physical}, {"discomfort_unexpected", m.discomfort.weighted_unexpected},
+          {"discomfort_unintuitive", m.discomfort.weighted_unintuitive}, {"weighted_discomfort", m.weighted_discomfort}};
+}
+}  // namespace manava::navigation

@@ -69,3 +69,8 @@ std::vector<TrajectorySample> resample(const std::vector<TrajectorySample>& traj
 Metrics computeMetrics(const SimResult& run, const MetricsContext& ctx);
 
 }  // namespace manava::navigation
+
+namespace manava::navigation {
+/// Every metric as (name, value) in a fixed order, for JSON and tables (booleans as 0/1).
+std::vector<std::pair<std::string, double>> metricFields(const Metrics& m);
+}  // namespace manava::navigation

@@ -1,0 +1,124 @@
+// Real-track replay scenarios (UCY tracks on open space and on the LAAS map, spec §14).
+#include <algorithm>
+#include <cmath>
+
+#include "manava/navigation/scenarios.h"
+
+namespace manava::navigation {
+
+namespace {
+
+constexpr double kWindowS = 60.0;
+
+/// Tracks of `file` overlapping [t0, t0 + window], placed so their bounding box centre is at `centre`.
+std::vector<Track> windowed(const std::filesystem::path& file, double t0, const Vec2& centre, double rotation) {
+  std::vector<Track> all = loadTracksCsv(file);
+  std::vector<Track> in;
+  Vec2 lo = Vec2::Constant(1e9), hi = Vec2::Constant(-1e9);
+  for (const Track& t : all) {
+    if (t.end() < t0 || t.start() > t0 + kWindowS || t.t_s.size() < 3) continue;
+    in.push_back(t);
+    for (const Vec2& p : t.p) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  TrackPlacement pl;
+  pl.rotation_rad = rotation;
+  pl.time_offset_s = t0;
+  const Vec2 c = 0.5 * (lo + hi);
+  const Vec2 rc(std::cos(rotation) * c.x() - std::sin(rotation) * c.y(), std::sin(rotation) * c.x() + std::cos(rotation) * c.y());
+  pl.offset_M = centre - rc;
+  return placeTracks(in, pl);
+}
+
+void addTracks(Scenario& s, const std::vector<Track>& tracks, const Structure* free_check) {
+  for (const Track& t : tracks) {
+    if (free_check) {
+      bool ok = true;
+      for (const Vec2& p : t.p) ok = ok && free_check->clearance(s.map, p) >= 0.3;
+      if (!ok) continue;  // a recorded walker would cross a wall of this map
+    }
+    PersonSpec p;
+    p.kind = PersonSpec::Kind::kReplay;
+    p.track = t;
+    p.initial.id = t.id;
+    p.initial.p_M = t.positionAt(0.0);
+    p.initial.v_M = t.velocityAt(0.0);
+    s.people.push_back(std::move(p));
+  }
+}
+
+Vec2 nearestFree(const OccupancyGrid& g, const Structure& st, const Vec2& want, double clearance) {
+  for (double r = 0.0; r < 8.0; r += 0.25) {
+    for (int k = 0; k < 16; ++k) {
+      const Vec2 p = want + r * Vec2(std::cos(k * kPi / 8), std::sin(k * kPi / 8));
+      if (st.clearance(g, p) >= clearance) return p;
+    }
+  }
+  return want;
+}
+
+}  // namespace
+
+std::vector<Scenario> replayScenarios(const std::filesystem::path& data, int pairs) {
+  std::vector<Scenario> out;
+  if (data.empty()) return out;
+  const auto ped = data / "pedestrians";
+  std::error_code ec;
+  if (!std::filesystem::exists(ped / "zara01.csv", ec)) return out;
+  // Open space: 30 m × 20 m, three UCY windows, robot crossing the flow.
+  const std::vector<std::pair<std::string, double>> files{{"zara01", 20.0}, {"zara02", 60.0}, {"students03", 20.0}};
+  for (const auto& [name, t0] : files) {
+    OccupancyGrid g(600, 400, 0.05);
+    g.fillRect({0, 0}, {30, 0.05}, CellState::kOccupied);
+    g.fillRect({0, 19.95}, {30, 20}, CellState::kOccupied);
+    g.fillRect({0, 0}, {0.05, 20}, CellState::kOccupied);
+    g.fillRect({29.95, 0}, {30, 20}, CellState::kOccupied);
+    const auto tracks = windowed(ped / (name + ".csv"), t0, {15.0, 10.0}, 0.0);
+    const std::vector<std::pair<Vec2, Vec2>> sg{{{15.0, 1.5}, {15.0, 18.5}}, {{2.0, 3.0}, {28.0, 17.0}}};
+    for (int k = 0; k < std::min<int>(pairs, static_cast<int>(sg.size())); ++k) {
+      Scenario s;
+      s.name = "ucy_" + name + "_open_" + std::to_string(k);
+      s.description = "UCY " + name + " tracks replayed on open space";
+      s.map = g;
+      s.map.name = s.name;
+      s.start.p_M = sg[static_cast<std::size_t>(k)].first;
+      s.goal_M = sg[static_cast<std::size_t>(k)].second;
+      const Vec2 d = s.goal_M - s.start.p_M;
+      s.start.theta_rad = std::atan2(d.y(), d.x());
+      s.max_time_s = 60.0;
+      addTracks(s, tracks, nullptr);
+      out.push_back(std::move(s));
+    }
+  }
+  // LAAS map: zara01 centred on the widest open area, walkers crossing walls dropped.
+  const auto laas = data / "maps" / "laas" / "map.yaml";
+  if (std::filesystem::exists(laas, ec)) {
+    OccupancyGrid g = loadRosMap(laas);
+    const Structure st = buildStructure(g);
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      if (st.field.dist_m[i] > st.field.dist_m[best]) best = i;
+    }
+    const Vec2 centre = g.centre(g.cellOf(static_cast<int>(best)));
+    const auto tracks = windowed(ped / "zara01.csv", 20.0, centre, 0.0);
+    const std::vector<std::pair<Vec2, Vec2>> sg{{{-6.0, 0.0}, {6.0, 0.0}}, {{0.0, -6.0}, {0.0, 6.0}}};
+    for (int k = 0; k < std::min<int>(pairs, static_cast<int>(sg.size())); ++k) {
+      Scenario s;
+      s.name = "laas_zara01_" + std::to_string(k);
+      s.description = "UCY zara01 tracks replayed in the LAAS building's widest open area";
+      s.map = g;
+      s.start.p_M = nearestFree(g, st, centre + sg[static_cast<std::size_t>(k)].first, 0.5);
+      s.goal_M = nearestFree(g, st, centre + sg[static_cast<std::size_t>(k)].second, 0.5);
+      const Vec2 d = s.goal_M - s.start.p_M;
+      s.start.theta_rad = std::atan2(d.y(), d.x());
+      s.max_time_s = 60.0;
+      addTracks(s, tracks, &st);
+      out.push_back(std::move(s));
+    }
+  }
+  return out;
+}
+
+}  // namespace manava::navigation
