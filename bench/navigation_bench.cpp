@@ -1,0 +1,97 @@
+// Planning time of the socially-aware planner on the LAAS map (or the bundled synthetic hall when
+// shared data is absent), beside plain A* in the same binary; the ratio is a counter.
+#include <benchmark/benchmark.h>
+
+#include <optional>
+
+#include "manava/core/file_io.h"
+#include "manava/navigation/scenarios.h"
+#include "manava/navigation/social_planner.h"
+
+namespace {
+using namespace manava::navigation;
+
+struct Fixture {
+  OccupancyGrid map;
+  Structure structure;
+  PlanRequest request;
+  std::vector<PersonState> people;
+};
+
+const Fixture& fixture() {
+  static const Fixture f = [] {
+    Fixture x;
+    const auto laas = manava::sharedDataDir() / "maps" / "laas" / "map.yaml";
+    if (!manava::sharedDataDir().empty() && std::filesystem::exists(laas)) {
+      x.map = loadRosMap(laas);
+    } else {
+      x.map = scriptedScenario("wide_hall")->map;
+    }
+    x.structure = buildStructure(x.map);
+    // Start/goal: the two free cells with clearance >= 0.6 m farthest apart along x.
+    int lo = -1, hi = -1;
+    for (int i = 0; i < static_cast<int>(x.map.size()); ++i) {
+      if (x.structure.field.dist_m[static_cast<std::size_t>(i)] < 0.6f) continue;
+      if (lo < 0 || x.map.cellOf(i).x < x.map.cellOf(lo).x) lo = i;
+      if (hi < 0 || x.map.cellOf(i).x > x.map.cellOf(hi).x) hi = i;
+    }
+    x.request.start_M = x.map.centre(x.map.cellOf(lo));
+    x.request.goal_M = x.map.centre(x.map.cellOf(hi));
+    return x;
+  }();
+  return f;
+}
+
+void BM_ShortestAStar(benchmark::State& st) {
+  const Fixture& f = fixture();
+  SocialPlanner p(f.map, f.structure, RuleSet{});
+  for (auto _ : st) benchmark::DoNotOptimize(p.planShortest(f.request));
+}
+BENCHMARK(BM_ShortestAStar)->Unit(benchmark::kMillisecond);
+
+void BM_SocialPlan(benchmark::State& st) {
+  const Fixture& f = fixture();
+  SocialPlanner p(f.map, f.structure, RuleSet{});
+  double social = 0, astar = 0;
+  int n = 0;
+  for (auto _ : st) {
+    const PlanResult s = p.plan(f.request);
+    st.PauseTiming();
+    const PlanResult a = p.planShortest(f.request);
+    social += s.plan_ms;
+    astar += a.plan_ms;
+    ++n;
+    st.counters["static_iterations"] = s.static_iterations;
+    st.ResumeTiming();
+  }
+  st.counters["ratio_vs_astar"] = astar > 0 ? social / astar : 0.0;
+}
+BENCHMARK(BM_SocialPlan)->Unit(benchmark::kMillisecond);
+
+void BM_SocialReplanWithPerson(benchmark::State& st) {
+  // A replan from a point 5 m along the path with a person walking towards the robot 4 m ahead.
+  const Fixture& f = fixture();
+  SocialPlanner p(f.map, f.structure, RuleSet{});
+  const PlanResult base = p.planShortest(f.request);
+  PlanRequest r = f.request;
+  const std::size_t k = std::min<std::size_t>(base.path_M.size() - 1, 100);
+  r.start_M = base.path_M[k];
+  const std::size_t h = std::min<std::size_t>(base.path_M.size() - 1, k + 80);
+  PersonState person;
+  person.id = 1;
+  person.p_M = base.path_M[h];
+  person.v_M = 0.9 * (base.path_M[k] - base.path_M[h]).normalized();
+  r.people = {person};
+  for (auto _ : st) benchmark::DoNotOptimize(p.plan(r));
+}
+BENCHMARK(BM_SocialReplanWithPerson)->Unit(benchmark::kMillisecond);
+
+void BM_BuildStructure(benchmark::State& st) {
+  const Fixture& f = fixture();
+  for (auto _ : st) benchmark::DoNotOptimize(buildStructure(f.map));
+}
+BENCHMARK(BM_BuildStructure)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+}  // namespace
+
+BENCHMARK_MAIN();
