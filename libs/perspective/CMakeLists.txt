@@ -1,0 +1,14 @@
+# Perspective engine (thesis ch. 4): workspace grid, virtual states, Mightability Maps, least efforts.
+file(GLOB PERSPECTIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+manava_library(perspective
+  SOURCES ${PERSPECTIVE_SOURCES}
+  PUBLIC_DEPS manava::world manava::core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS fmt::fmt)
+
+manava_test(perspective_test
+  SOURCES test/grid_test.cpp test/effort_test.cpp test/engine_test.cpp
+  DEPS manava::perspective)
+manava_test(perspective_scenario_test
+  SOURCES test/scenario_test.cpp
+  DEPS manava::perspective
+  LABELS scenario)

@@ -1,0 +1,66 @@
+// Inline body of marchSegment (workspace_grid.h): the 3D DDA over the workspace grid.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+namespace manava::perspective {
+
+template <class F>
+void marchSegment(const WorkspaceGrid& grid, const Vec3& p0, const Vec3& d, double t_max, F&& f) {
+  const world::Workspace& ws = grid.workspace();
+  const auto n = grid.dims();
+  const double c = ws.cell;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Clip [0, t_max] to the box (slab test).
+  double t0 = 0.0, t1 = t_max;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-15) {
+      if (p0[a] < ws.min[a] || p0[a] >= ws.min[a] + n[a] * c) return;
+    } else {
+      double ta = (ws.min[a] - p0[a]) / d[a];
+      double tb = (ws.min[a] + n[a] * c - p0[a]) / d[a];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+  }
+  if (t0 > t1) return;
+  int ijk[3], step[3];
+  double t_next[3], t_delta[3];
+  for (int a = 0; a < 3; ++a) {
+    const double x = (p0[a] + t0 * d[a] - ws.min[a]) / c;
+    int i = static_cast<int>(std::floor(x));
+    i = std::clamp(i, 0, n[a] - 1);
+    ijk[a] = i;
+    if (d[a] > 1e-15) {
+      step[a] = 1;
+      t_delta[a] = c / d[a];
+      t_next[a] = (ws.min[a] + (i + 1) * c - p0[a]) / d[a];
+    } else if (d[a] < -1e-15) {
+      step[a] = -1;
+      t_delta[a] = -c / d[a];
+      t_next[a] = (ws.min[a] + i * c - p0[a]) / d[a];
+    } else {
+      step[a] = 0;
+      t_delta[a] = kInf;
+      t_next[a] = kInf;
+    }
+  }
+  const std::size_t sx = 1, sy = static_cast<std::size_t>(n[0]), sz = static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]);
+  const std::ptrdiff_t stride[3] = {static_cast<std::ptrdiff_t>(sx), static_cast<std::ptrdiff_t>(sy), static_cast<std::ptrdiff_t>(sz)};
+  std::size_t idx = grid.index(ijk[0], ijk[1], ijk[2]);
+  double t = t0;
+  while (true) {
+    if (!f(idx, t)) return;
+    int a = t_next[0] < t_next[1] ? (t_next[0] < t_next[2] ? 0 : 2) : (t_next[1] < t_next[2] ? 1 : 2);
+    t = t_next[a];
+    if (t > t1) return;
+    ijk[a] += step[a];
+    if (ijk[a] < 0 || ijk[a] >= n[a]) return;
+    idx = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(idx) + step[a] * stride[a]);
+    t_next[a] += t_delta[a];
+  }
+}
+
+}  // namespace manava::perspective

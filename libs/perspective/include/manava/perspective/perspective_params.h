@@ -1,0 +1,61 @@
+// Parameters of the perspective engine, with their sources (spec ch04-05 §4, §7 and
+// original_code_parameters.md). Plain aggregate; validate() lists every bad field.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "manava/core/math.h"
+#include "manava/perspective/workspace_grid.h"
+
+namespace manava::perspective {
+
+/// Shoulder direction window for reach, as yaw relative to the agent's base heading (+ = left).
+/// For the right hand, directions from -back to +front are reachable; the left hand is mirrored.
+struct ReachWindow {
+  double back_rad = deg2rad(90);   ///< outward / backward extent
+  double front_rad = deg2rad(60);  ///< across the front extent
+};
+
+struct PerspectiveParams {
+  GridParams grid;
+  /// Rays from the eye stop after this distance: the sampling screen of §4.3.1.1 at 3.0 m
+  /// (original_code_parameters.md §4).
+  double max_view_distance = 3.0;
+  /// Angular spacing of the eye rays (rad). 0 = cell / ray_reference_distance, so neighbouring
+  /// rays are one cell apart at that distance (the thesis samples its screen at cell size).
+  double ray_angle_step = 0.0;
+  double ray_reference_distance = 2.0;  ///< m, see ray_angle_step
+  /// See-states whose eye points lie closer than this share one ray fan (gaze only changes which
+  /// rays belong to which state's field of view).
+  double eye_share_distance = 1e-4;
+  /// Torso lean step: 5° (thesis §4.5.1); lean stops at upper-torso collision or the joint limit.
+  double lean_step_rad = deg2rad(5.0);
+  /// Torso turn step: 5°, the lean step reused (ambiguity §7.9); reach takes the union of steps.
+  double turn_step_rad = deg2rad(5.0);
+  /// Head tilt (+ down) of the "head straight" state: 30° down (original_code_parameters.md §6.1).
+  double straight_head_tilt_rad = deg2rad(30.0);
+  /// Reach radius = the arm's stretched shoulder→palm length from the model (ambiguity §7.8),
+  /// times this factor.
+  double reach_scale = 1.0;
+  /// Yaw windows by model: "human" and robot model names; others use default_window
+  /// (original_code_parameters.md §5: human 120/60, JIDO 150/120, HRP2/PR2 90/60).
+  std::map<std::string, ReachWindow> reach_windows = {
+      {"human", {deg2rad(120), deg2rad(60)}}, {"jido", {deg2rad(150), deg2rad(120)}}};
+  ReachWindow default_window;
+  /// An object within this distance of a hand counts as in hand: reach No_Effort (§5.4.1, ~2 cm).
+  double in_hand_distance = 0.02;
+
+  /// Displacement (§4.5.1.1): rings around the object out to arm + torso-to-shoulder length,
+  /// radial and arc step one cell each at least `displacement_step` (ambiguity §7.14).
+  double displacement_step = 0.15;
+  double displacement_min_radius = 0.3;
+  int displacement_max_candidates = 8;  ///< ranked candidates kept
+  double floor_cell = 0.1;              ///< floor grid cell for the path search (m)
+  double agent_radius = 0.25;           ///< clearance on the floor grid (m)
+
+  /// Empty when valid; otherwise one message per bad field.
+  std::vector<std::string> validate() const;
+};
+
+}  // namespace manava::perspective
