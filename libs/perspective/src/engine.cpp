@@ -255,7 +255,8 @@ void PerspectiveEngine::update(const SceneChange& change) {
         const bool pose_changed = !fresh[s].X_WE.isApprox(ap.states[s].X_WE, 1e-12) ||
                                   (fresh[s].X_WE.translation() - ap.states[s].X_WE.translation()).norm() > 1e-12;
         const bool crossed = touched.any() && (touched.countAnd(ap.see[k].visible) > 0 || touched.countAnd(ap.see[k].occluded) > 0);
-        if (pose_changed || crossed) see_redo.push_back(ap.see_states[k]);
+        // The agent's own cells moved: its rays skip them unmarked, so every fan of its own may change.
+        if (pose_changed || crossed || agent_head[i] || agent_full[i]) see_redo.push_back(ap.see_states[k]);
       }
       std::vector<int> reach_redo;
       for (std::size_t k = 0; k < ap.reach_states.size(); ++k) {

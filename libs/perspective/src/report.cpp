@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "manava/core/file_io.h"
 
 namespace manava::perspective {
@@ -30,10 +32,34 @@ nlohmann::json perspectiveJson(const PerspectiveEngine& engine, const ReportRequ
     ja["id"] = agent.name;
     ja["max_effort"] = {{"see", h.name(Ability::kSee, ap.caps.see)}, {"reach", h.name(Ability::kReach, ap.caps.reach)}};
     ja["states"] = nlohmann::json::array();
-    for (const VirtualState& vs : ap.states)
-      ja["states"].push_back({{"code", vs.spec->code}, {"ability", abilityName(vs.spec->ability)},
-                              {"effort", h.name(vs.spec->ability, vs.spec->level)}, {"actions", vs.spec->actions},
-                              {"lean_deg", rad2deg(vs.lean_rad)}, {"turn_deg", rad2deg(vs.turn_rad)}});
+    for (std::size_t si = 0; si < ap.states.size(); ++si) {
+      const VirtualState& vs = ap.states[si];
+      nlohmann::json js = {{"code", vs.spec->code}, {"ability", abilityName(vs.spec->ability)},
+                           {"effort", h.name(vs.spec->ability, vs.spec->level)}, {"actions", vs.spec->actions},
+                           {"lean_deg", rad2deg(vs.lean_rad)}, {"turn_deg", rad2deg(vs.turn_rad)}};
+      // Object classes in this state (objects only): see -> visible/occluded, reach -> any hand.
+      const auto& list = vs.spec->ability == Ability::kSee ? ap.see_states : ap.reach_states;
+      const std::size_t k = static_cast<std::size_t>(std::find(list.begin(), list.end(), static_cast<int>(si)) - list.begin());
+      nlohmann::json good = nlohmann::json::array(), blocked = nlohmann::json::array();
+      for (EntityId o : engine.objects()) {
+        if (vs.spec->ability == Ability::kSee) {
+          const SeeStatus st = ap.see[k].objects[o.value()].status;
+          if (st == SeeStatus::kVisible) good.push_back(scene.entity(o).name);
+          if (st == SeeStatus::kOccluded) blocked.push_back(scene.entity(o).name);
+        } else {
+          bool r = false, b = false;
+          for (const auto& hand : ap.reach[k].objects) {
+            r = r || hand[o.value()].status == ReachStatus::kReachable;
+            b = b || hand[o.value()].status == ReachStatus::kObstructed;
+          }
+          if (r) good.push_back(scene.entity(o).name);
+          else if (b) blocked.push_back(scene.entity(o).name);
+        }
+      }
+      js[vs.spec->ability == Ability::kSee ? "visible" : "reachable"] = good;
+      js[vs.spec->ability == Ability::kSee ? "occluded" : "obstructed"] = blocked;
+      ja["states"].push_back(js);
+    }
     nlohmann::json maps;
     for (int L = 0; L < kMapLevels; ++L) {
       maps["see"][h.name(Ability::kSee, static_cast<Effort>(L))] = ap.see_maps[static_cast<std::size_t>(L)].count();

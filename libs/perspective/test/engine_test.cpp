@@ -202,6 +202,7 @@ TEST(Incremental, EqualsFullRecomputeAfterRandomEdits) {
     inc.update(ch);
     PerspectiveEngine full(s);
     full.computeAll();
+    SCOPED_TRACE(testing::Message() << "edit " << edit << " kind " << kind);
     expectSame(inc, full);
     if (HasFailure()) return;
   }

@@ -25,7 +25,9 @@ struct PerspectiveParams {
   /// Angular spacing of the eye rays (rad). 0 = cell / ray_reference_distance, so neighbouring
   /// rays are one cell apart at that distance (the thesis samples its screen at cell size).
   double ray_angle_step = 0.0;
-  double ray_reference_distance = 2.0;  ///< m, see ray_angle_step
+  /// m, see ray_angle_step. 1.25 m gives 0.04 rad at 5 cm: about 44 x 33 rays for a 100° x 75°
+  /// field of view, the order of the thesis code's 40 x 40 screen (original_code_parameters.md §4).
+  double ray_reference_distance = 1.25;
   /// See-states whose eye points lie closer than this share one ray fan (gaze only changes which
   /// rays belong to which state's field of view).
   double eye_share_distance = 1e-4;
@@ -53,6 +55,9 @@ struct PerspectiveParams {
   int displacement_max_candidates = 8;  ///< ranked candidates kept
   double floor_cell = 0.1;              ///< floor grid cell for the path search (m)
   double agent_radius = 0.25;           ///< clearance on the floor grid (m)
+  /// Around its start the agent may step off what it sits on (a sofa): floor cells within this
+  /// distance of the start are free (m).
+  double stand_up_clearance = 0.8;
 
   /// Empty when valid; otherwise one message per bad field.
   std::vector<std::string> validate() const;
