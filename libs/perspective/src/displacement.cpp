@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
-#include <cstdio>
-#include <cstdlib>
 
 #include "engine_internal.h"
 #include "manava/world/kinematics.h"
@@ -96,7 +94,6 @@ std::vector<DisplacementCandidate> PerspectiveEngine::displacement(AgentId agent
   const Bitset& cells = grid_->cellsOf(object);
   const std::int32_t obj = static_cast<std::int32_t>(object.value());
   const double step = params_.displacement_step;
-  int dbg_coll = 0, dbg_reach = 0, dbg_path = 0;
   for (double r = params_.displacement_min_radius; r <= r_max + 1e-9; r += step) {
     const int n_arc = std::max(8, static_cast<int>(std::ceil(2 * kPi * r / step)));
     for (int k = 0; k < n_arc; ++k) {
@@ -105,7 +102,7 @@ std::vector<DisplacementCandidate> PerspectiveEngine::displacement(AgentId agent
       const double yaw = std::atan2(target.y() - base.y(), target.x() - base.x());
       const Pose X_WB = makePose(base, Vec3(0, 0, yaw));
       world::forwardKinematics(model.kinematics, X_WB, q, X_WL);
-      if (impl_->collision.agentCollides(scene_, agent_id, X_WL)) { ++dbg_coll; continue; }
+      if (impl_->collision.agentCollides(scene_, agent_id, X_WL)) continue;
       // Lean in steps until the object is reached/seen, upper-torso collision or the limit.
       Eigen::VectorXd qq = q;
       double lean = 0;
@@ -140,14 +137,13 @@ std::vector<DisplacementCandidate> PerspectiveEngine::displacement(AgentId agent
         qq[qi] = std::min(upper, qq[qi] + params_.lean_step_rad);
         lean += params_.lean_step_rad;
       }
-      if (!ok) { ++dbg_reach; continue; }
+      if (!ok) continue;
       const int gx = static_cast<int>(std::floor((base.x() - ws.min.x()) / fc)), gy = static_cast<int>(std::floor((base.y() - ws.min.y()) / fc));
       const double path = floorPath(blocked, nx, ny, sx, sy, gx, gy, fc);
-      if (!std::isfinite(path)) { ++dbg_path; continue; }
+      if (!std::isfinite(path)) continue;
       out.push_back({X_WB, path, lean, standing});
     }
   }
-  if (std::getenv("MANAVA_DBG")) std::fprintf(stderr, "disp r_max %.2f coll %d reach %d path %d ok %zu\n", r_max, dbg_coll, dbg_reach, dbg_path, out.size());
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
     return a.path_length != b.path_length ? a.path_length < b.path_length : a.lean_rad < b.lean_rad;
   });
