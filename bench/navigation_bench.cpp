@@ -49,24 +49,38 @@ void BM_ShortestAStar(benchmark::State& st) {
 }
 BENCHMARK(BM_ShortestAStar)->Unit(benchmark::kMillisecond);
 
-void BM_SocialPlan(benchmark::State& st) {
+void BM_SocialPlanCold(benchmark::State& st) {
+  // A full plan to a new goal: every cache (traversability, goal cost field) dropped first, so
+  // the time includes the one Dijkstra over the map. Plain A* runs in the same loop for the ratio.
   const Fixture& f = fixture();
   SocialPlanner p(f.map, f.structure, RuleSet{});
   double social = 0, astar = 0;
-  int n = 0;
   for (auto _ : st) {
+    st.PauseTiming();
+    p.invalidateCaches();
+    st.ResumeTiming();
     const PlanResult s = p.plan(f.request);
     st.PauseTiming();
     const PlanResult a = p.planShortest(f.request);
     social += s.plan_ms;
     astar += a.plan_ms;
-    ++n;
     st.counters["static_iterations"] = s.static_iterations;
+    st.counters["ok"] = s.status == PlanStatus::kOk;
     st.ResumeTiming();
   }
   st.counters["ratio_vs_astar"] = astar > 0 ? social / astar : 0.0;
 }
-BENCHMARK(BM_SocialPlan)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SocialPlanCold)->Unit(benchmark::kMillisecond);
+
+void BM_SocialPlanWarm(benchmark::State& st) {
+  // The same request again: the goal field is cached, the path is read off by descent.
+  const Fixture& f = fixture();
+  SocialPlanner p(f.map, f.structure, RuleSet{});
+  p.plan(f.request);
+  for (auto _ : st) benchmark::DoNotOptimize(p.plan(f.request));
+  st.counters["field_builds"] = p.costFieldStats().builds;
+}
+BENCHMARK(BM_SocialPlanWarm)->Unit(benchmark::kMillisecond);
 
 void BM_SocialReplanWithPerson(benchmark::State& st) {
   // A replan from a point 5 m along the path with a person walking towards the robot 4 m ahead.
@@ -82,7 +96,16 @@ void BM_SocialReplanWithPerson(benchmark::State& st) {
   person.p_M = base.path_M[h];
   person.v_M = 0.9 * (base.path_M[k] - base.path_M[h]).normalized();
   r.people = {person};
-  for (auto _ : st) benchmark::DoNotOptimize(p.plan(r));
+  p.plan(f.request);  // the robot planned to this goal when it set off: the field exists
+  int wrong = 0;
+  for (auto _ : st) {
+    const PlanResult res = p.plan(r);
+    wrong += res.status != PlanStatus::kOk;
+    benchmark::DoNotOptimize(res);
+  }
+  st.counters["field_builds"] = p.costFieldStats().builds;
+  st.counters["dynamic_milestones"] = static_cast<double>(p.plan(r).dynamic_milestones_M.size());
+  st.counters["not_ok"] = wrong;
 }
 BENCHMARK(BM_SocialReplanWithPerson)->Unit(benchmark::kMillisecond);
 

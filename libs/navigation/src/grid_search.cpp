@@ -52,10 +52,21 @@ SearchResult GridSearch::search(const SearchRequest& req) {
   const float infl = static_cast<float>(req.inflation_m);
   const double escape2 = req.start_escape_m * req.start_escape_m;
   const int w = grid_.width();
+  if (base_revision_ != structure_.revision || base_inflation_ != infl || base_.size() != grid_.size() ||
+      structure_.revision == 0) {  // revision 0: a hand-made structure, never cached
+    base_.resize(grid_.size());
+    for (std::size_t i = 0; i < base_.size(); ++i) {
+      base_[i] = grid_.at(static_cast<int>(i)) == CellState::kFree && dist[i] >= infl;
+    }
+    base_revision_ = structure_.revision;
+    base_inflation_ = infl;
+  }
+  const std::uint8_t* base = base_.data();
+  const std::uint8_t* extra = req.extra_blocked ? req.extra_blocked->data() : nullptr;
   auto passable = [&](int idx, Cell c) {
+    if (extra && extra[idx]) return false;
+    if (base[idx]) return true;
     if (grid_.at(idx) != CellState::kFree) return false;
-    if (req.extra_blocked && (*req.extra_blocked)[static_cast<std::size_t>(idx)]) return false;
-    if (dist[static_cast<std::size_t>(idx)] >= infl) return true;
     const double dx = (c.x - s.x) * res, dy = (c.y - s.y) * res;
     return dx * dx + dy * dy <= escape2 || (c.x == t.x && c.y == t.y);
   };

@@ -53,13 +53,33 @@ struct SocialPlanner::StaticState {
   std::map<int, CrossingLabel> labels;   ///< by IBL id, set once (Alg. .2 runs on the first iteration)
   std::map<int, Crossing> processed;     ///< fixed milestones from the static rules, by IBL id
   std::vector<std::uint8_t> c3_blocked;  ///< IBLs too short for the robot (C.3)
+  bool c3_extended = false;              ///< c3_blocked grew beyond the cost field's static set
   std::vector<Vec2> path;                ///< last SP, densified
   std::vector<Vec2> milestones;          ///< ordered milestones of the last SP (fixed + processed)
   std::vector<std::size_t> milestone_index;  ///< their sample indices in `path`
 };
 
+namespace {
+
+/// C.3 for the whole map: every IBL shorter than d3 is impassable. Blocking them all up front
+/// equals Algorithm .1's lazy blocking at its fixed point (a crossed short IBL is blocked and the
+/// path re-planned until none is crossed), without the extra A* rounds.
+void markShortIbls(const RuleSet& R, const OccupancyGrid& g, const Structure& s, std::vector<std::uint8_t>& blocked) {
+  if (!R.enabled.c3) return;
+  for (const Ibl& l : s.ibls) {
+    if (l.length_m < R.d3()) detail::markIbl(g, l, blocked);
+  }
+}
+
+}  // namespace
+
 SocialPlanner::SocialPlanner(const OccupancyGrid& grid, const Structure& structure, RuleSet rules)
-    : grid_(grid), structure_(structure), rules_(std::move(rules)), search_(grid, structure) {}
+    : grid_(grid), structure_(structure), rules_(std::move(rules)), search_(grid, structure), field_(grid, structure) {
+  const RuleSet r = rules_;
+  field_.setStaticBlocked([r](const OccupancyGrid& g, const Structure& s, std::vector<std::uint8_t>& blocked) {
+    markShortIbls(r, g, s, blocked);
+  });
+}
 
 
 /// Builds SP through `fixed` + processed crossings, extracts the crossings, applies SR_P
@@ -68,7 +88,10 @@ bool SocialPlanner::staticPlan(const std::vector<Vec2>& fixed, StaticState& st, 
   const RuleSet& R = rules_;
   const double res = grid_.resolution();
   const double r = R.robot.radius_m;
-  if (st.c3_blocked.empty()) st.c3_blocked.assign(grid_.size(), 0);
+  if (st.c3_blocked.empty()) {
+    st.c3_blocked.assign(grid_.size(), 0);
+    markShortIbls(R, grid_, structure_, st.c3_blocked);
+  }
   for (int it = 0; it < R.max_static_iterations; ++it) {
     out.static_iterations = it + 1;
     // Merge fixed milestones with the processed crossing points, ordered along the last SP.
@@ -90,8 +113,12 @@ bool SocialPlanner::staticPlan(const std::vector<Vec2>& fixed, StaticState& st, 
       if (search_.lineFree(ms[i], ms[i + 1], r, &st.c3_blocked)) {
         seg = {ms[i], ms[i + 1]};
       } else {
-        SearchResult sr = search_.search({.start_M = ms[i], .goal_M = ms[i + 1], .inflation_m = r,
-                                          .extra_blocked = &st.c3_blocked, .deadline = dl});
+        // Towards the goal: descent on the cached goal field (its static blocked set is the same
+        // C.3 set); between intermediate milestones: a local A*.
+        const bool to_goal = i + 2 == ms.size() && !st.c3_extended;
+        SearchResult sr = to_goal ? field_.search({.start_M = ms[i], .goal_M = ms[i + 1], .inflation_m = r, .deadline = dl}, search_)
+                                  : search_.search({.start_M = ms[i], .goal_M = ms[i + 1], .inflation_m = r,
+                                                    .extra_blocked = &st.c3_blocked, .deadline = dl});
         if (sr.status == SearchStatus::kTimeout) {
           out.status = PlanStatus::kTimeout;
           return false;
@@ -125,6 +152,7 @@ bool SocialPlanner::staticPlan(const std::vector<Vec2>& fixed, StaticState& st, 
       const Ibl& ibl = structure_.ibls[static_cast<std::size_t>(c.ibl)];
       if (R.enabled.c3 && ibl.length_m < R.d3()) {  // C.3: not traversable, block it and re-plan
         detail::markIbl(grid_, ibl, st.c3_blocked);
+        st.c3_extended = true;  // not in the field's set (cannot happen at a fixed revision): plain A* from now
         out.events.push_back({"c3_blocked", "C3", -1, "", ibl.length_m});
         blocked_new = true;
         continue;
@@ -215,6 +243,11 @@ PlanResult SocialPlanner::planVoronoi(const PlanRequest& req) {
 PlanResult SocialPlanner::plan(const PlanRequest& req) {
   Stopwatch sw;
   PlanResult out;
+  if (req.deadline.expired()) {
+    out.status = PlanStatus::kTimeout;
+    out.plan_ms = sw.elapsedMs();
+    return out;
+  }
   StaticState st;
   std::vector<std::pair<double, Vec2>> fm_d;  // dynamic milestones with their predicted times
   std::vector<Vec2> best;

@@ -1,6 +1,7 @@
 #include "manava/navigation/structure.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <queue>
 #include <unordered_map>
@@ -340,9 +341,17 @@ DistanceField computeDistanceField(const OccupancyGrid& g) {
   return f;
 }
 
+namespace {
+std::uint64_t nextRevision() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+}  // namespace
+
 Structure buildStructure(const OccupancyGrid& g, const StructureParams& params) {
   Structure s;
   s.params = params;
+  s.revision = nextRevision();
   s.field = computeDistanceField(g);
   s.voronoi.assign(g.size(), 0);
   s.interesting.assign(g.size(), 0);
@@ -375,6 +384,7 @@ CellWindow updateStructureLocal(Structure& s, const OccupancyGrid& g, const std:
     win.hi = {std::max(win.hi.x, c.x), std::max(win.hi.y, c.y)};
   }
   if (win.empty()) return win;
+  s.revision = nextRevision();
   propagate(f, d2, q, &win);
   const int m = static_cast<int>(std::ceil(window_margin_m / g.resolution()));
   win.lo = {std::max(0, win.lo.x - m), std::max(0, win.lo.y - m)};

@@ -67,6 +67,10 @@ class GridSearch {
   std::vector<std::uint32_t> stamp_;
   std::vector<std::uint8_t> closed_;
   std::uint32_t generation_ = 0;
+  // Free cells with clearance >= base_inflation_, for the structure revision base_revision_.
+  std::vector<std::uint8_t> base_;
+  std::uint64_t base_revision_ = 0;
+  float base_inflation_ = -1.0f;
 };
 
 /// Length of a polyline in metres.

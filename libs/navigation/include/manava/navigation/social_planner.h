@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "manava/core/deadline.h"
+#include "manava/navigation/cost_field.h"
 #include "manava/navigation/grid_search.h"
 #include "manava/navigation/people.h"
 #include "manava/navigation/rules.h"
@@ -91,7 +92,9 @@ class SocialPlanner {
  public:
   SocialPlanner(const OccupancyGrid& grid, const Structure& structure, RuleSet rules);
 
-  /// Algorithm .1 with Algorithm .3 in the loop: a smooth socially-aware path.
+  /// Algorithm .1 with Algorithm .3 in the loop: a smooth socially-aware path. Searches towards
+  /// the goal use the cached cost field, so a replan with the same goal costs O(path); a
+  /// deadline already expired on entry gives kTimeout without a path.
   PlanResult plan(const PlanRequest& req);
   /// Baseline: A* shortest path, string-pulled at the robot radius (people ignored).
   PlanResult planShortest(const PlanRequest& req, const std::vector<std::uint8_t>* extra_blocked = nullptr);
@@ -118,6 +121,12 @@ class SocialPlanner {
   const RuleSet& rules() const { return rules_; }
   GridSearch& search() { return search_; }
 
+  /// The cached goal-rooted cost field that answers the plan's searches towards the goal
+  /// (built once per goal and structure revision; see GoalCostField).
+  const CostFieldStats& costFieldStats() const { return field_.stats(); }
+  /// Drops every cache (cost field, traversability): the next plan is a cold one.
+  void invalidateCaches() { field_.invalidate(); }
+
  private:
   struct StaticState;
   bool staticPlan(const std::vector<Vec2>& fixed, StaticState& st, PlanResult& out, const Deadline& dl);
@@ -129,6 +138,7 @@ class SocialPlanner {
   const Structure& structure_;
   RuleSet rules_;
   GridSearch search_;
+  GoalCostField field_;
 };
 
 }  // namespace manava::navigation

@@ -63,6 +63,9 @@ struct Structure {
   std::vector<Ibl> ibls;
   std::vector<std::int32_t> ibl_at;   ///< IBL id rasterized per cell (4-connected lines), -1 elsewhere
   StructureParams params;
+  /// Process-unique stamp, renewed by buildStructure and by every updateStructureLocal; caches
+  /// derived from the structure (GoalCostField) compare it. Copies share it (same content).
+  std::uint64_t revision = 0;
 
   /// Clearance (metres) of a metric point: distance to the nearest blocked cell, 0 outside the grid.
   double clearance(const OccupancyGrid& grid, const Vec2& p_M) const;

@@ -1,0 +1,158 @@
+// Goal cost field (equal to A*, reuse, local invalidation) and planner conformance: blocked or
+// outside start/goal, expired deadlines, unreachable goals — all reported as data.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "manava/navigation/cost_field.h"
+#include "manava/navigation/social_planner.h"
+
+namespace manava::navigation {
+namespace {
+
+/// 10 m × 6 m room, walls 1 cell, a wall at x = 5 with a 1.2 m gap at the top (y 4.4–5.6).
+OccupancyGrid roomWithGap() {
+  OccupancyGrid g(200, 120, 0.05);
+  g.fillRect({0, 0}, {10, 0.05}, CellState::kOccupied);
+  g.fillRect({0, 5.95}, {10, 6}, CellState::kOccupied);
+  g.fillRect({0, 0}, {0.05, 6}, CellState::kOccupied);
+  g.fillRect({9.95, 0}, {10, 6}, CellState::kOccupied);
+  g.fillRect({4.9, 0}, {5.1, 4.4}, CellState::kOccupied);
+  return g;
+}
+
+TEST(CostField, PathLengthEqualsGridAStar) {
+  const OccupancyGrid g = roomWithGap();
+  const Structure s = buildStructure(g);
+  GridSearch astar(g, s);
+  GoalCostField field(g, s);
+  for (const Vec2& start : {Vec2(1.0, 1.0), Vec2(2.0, 3.0), Vec2(4.0, 5.0), Vec2(8.0, 1.0)}) {
+    const SearchRequest req{.start_M = start, .goal_M = {9.0, 1.0}, .inflation_m = 0.3};
+    const SearchResult a = astar.search(req);
+    const SearchResult f = field.search(req, astar);
+    ASSERT_EQ(a.status, SearchStatus::kFound);
+    ASSERT_EQ(f.status, SearchStatus::kFound);
+    // Same 8-connected graph; the field's diagonal cost 99/70 differs from √2 by 5e-5 per step.
+    EXPECT_NEAR(f.length_m, a.length_m, 1e-3 * a.length_m + 1e-6) << start.transpose();
+    EXPECT_EQ(f.path_M.front(), start);
+    EXPECT_EQ(f.path_M.back(), Vec2(9.0, 1.0));
+    for (const Vec2& p : f.path_M) EXPECT_GE(s.clearance(g, p), 0.3 - 1e-6);
+  }
+  EXPECT_EQ(field.stats().builds, 1);  // one Dijkstra for four queries to the same goal
+  EXPECT_EQ(field.stats().reuses, 3);
+}
+
+TEST(CostField, ObstacleOffThePathKeepsTheFieldOnThePathRebuildsIt) {
+  OccupancyGrid g = roomWithGap();
+  Structure s = buildStructure(g);
+  GridSearch astar(g, s);
+  GoalCostField field(g, s);
+  const SearchRequest req{.start_M = {1.0, 1.0}, .goal_M = {9.0, 1.0}, .inflation_m = 0.3};
+  const SearchResult before = field.search(req, astar);
+  ASSERT_EQ(before.status, SearchStatus::kFound);
+  // A box in the lower-left corner, far from the path over the gap: the cached path stays valid.
+  std::vector<Cell> added;
+  for (int y = 70; y < 80; ++y) {
+    for (int x = 150; x < 160; ++x) {
+      g.set({x, y}, CellState::kOccupied);
+      added.push_back({x, y});
+    }
+  }
+  updateStructureLocal(s, g, added);
+  const SearchResult off = field.search(req, astar);
+  ASSERT_EQ(off.status, SearchStatus::kFound);
+  EXPECT_EQ(field.stats().builds, 1);
+  EXPECT_EQ(field.stats().rejected, 0);
+  EXPECT_NEAR(off.length_m, astar.search(req).length_m, 1e-3 * off.length_m);
+  // Now block the gap itself partly: the path must change, the field is rebuilt once.
+  added.clear();
+  for (int y = 88; y < 112; ++y) {
+    for (int x = 98; x < 102; ++x) {
+      g.set({x, y}, CellState::kOccupied);
+      added.push_back({x, y});
+    }
+  }
+  updateStructureLocal(s, g, added);
+  const SearchResult on = field.search(req, astar);
+  const SearchResult ref = astar.search(req);
+  ASSERT_EQ(ref.status, on.status);
+  EXPECT_EQ(field.stats().rejected, 1);
+  EXPECT_EQ(field.stats().builds, 2);
+  if (ref.status == SearchStatus::kFound) {
+    EXPECT_NEAR(on.length_m, ref.length_m, 1e-3 * ref.length_m);
+  }
+}
+
+TEST(Planner, StartOrGoalBlockedOrOutsideIsNoPathNotAThrow) {
+  const OccupancyGrid g = roomWithGap();
+  const Structure s = buildStructure(g);
+  SocialPlanner p(g, s, RuleSet{});
+  const Vec2 free_a(1.0, 1.0), free_b(9.0, 1.0);
+  const Vec2 in_wall(5.0, 2.0), outside(-3.0, 2.0);
+  for (const auto& [a, b] : {std::pair{in_wall, free_b}, std::pair{free_a, in_wall}, std::pair{outside, free_b},
+                             std::pair{free_a, outside}}) {
+    const PlanResult social = p.plan({.start_M = a, .goal_M = b});
+    EXPECT_EQ(social.status, PlanStatus::kNoPath) << a.transpose() << " -> " << b.transpose();
+    EXPECT_TRUE(social.path_M.empty());
+    EXPECT_EQ(p.planShortest({.start_M = a, .goal_M = b}).status, PlanStatus::kNoPath);
+    EXPECT_EQ(p.planVoronoi({.start_M = a, .goal_M = b}).status, PlanStatus::kNoPath);
+  }
+  GridSearch search(g, s);
+  EXPECT_EQ(search.search({.start_M = in_wall, .goal_M = free_b}).status, SearchStatus::kStartBlocked);
+  EXPECT_EQ(search.search({.start_M = free_a, .goal_M = in_wall}).status, SearchStatus::kGoalBlocked);
+  EXPECT_EQ(search.search({.start_M = outside, .goal_M = free_b}).status, SearchStatus::kStartBlocked);
+}
+
+TEST(Planner, UnreachableGoalIsNoPath) {
+  OccupancyGrid g = roomWithGap();
+  g.fillRect({4.9, 4.4}, {5.1, 6}, CellState::kOccupied);  // close the gap
+  const Structure s = buildStructure(g);
+  SocialPlanner p(g, s, RuleSet{});
+  EXPECT_EQ(p.plan({.start_M = {1, 1}, .goal_M = {9, 1}}).status, PlanStatus::kNoPath);
+  EXPECT_EQ(p.planShortest({.start_M = {1, 1}, .goal_M = {9, 1}}).status, PlanStatus::kNoPath);
+}
+
+TEST(Planner, ExpiredDeadlineIsTimeout) {
+  const OccupancyGrid g = roomWithGap();
+  const Structure s = buildStructure(g);
+  SocialPlanner p(g, s, RuleSet{});
+  const Deadline past = Deadline::in(-1.0);
+  const PlanResult r = p.plan({.start_M = {1, 1}, .goal_M = {9, 1}, .deadline = past});
+  EXPECT_EQ(r.status, PlanStatus::kTimeout);
+  EXPECT_TRUE(r.path_M.empty());
+  // The field and A* notice the deadline within their first 4096 / 1024 cells.
+  GridSearch search(g, s);
+  GoalCostField field(g, s);
+  const SearchRequest req{.start_M = {1, 1}, .goal_M = {9, 1}, .deadline = past};
+  EXPECT_EQ(search.search(req).status, SearchStatus::kTimeout);
+  EXPECT_EQ(field.search(req, search).status, SearchStatus::kTimeout);
+  // A cancelled deadline counts as expired.
+  const Deadline cancelled = Deadline::never();
+  cancelled.cancel();
+  EXPECT_EQ(p.plan({.start_M = {1, 1}, .goal_M = {9, 1}, .deadline = cancelled}).status, PlanStatus::kTimeout);
+}
+
+TEST(Planner, SameRequestSameSeedSamePlan) {
+  const OccupancyGrid g = roomWithGap();
+  const Structure s = buildStructure(g);
+  SocialPlanner p1(g, s, RuleSet{});
+  SocialPlanner p2(g, s, RuleSet{});
+  PersonState h;
+  h.id = 3;
+  h.p_M = {7.0, 1.2};
+  h.v_M = {-0.8, 0.0};
+  const PlanRequest req{.start_M = {1, 1}, .goal_M = {9, 1}, .people = {h}, .seed = 5};
+  const PlanResult a = p1.plan(req);
+  const PlanResult b = p2.plan(req);
+  const PlanResult c = p1.plan(req);  // warm field: the same path as the cold one
+  ASSERT_EQ(a.status, PlanStatus::kOk);
+  ASSERT_EQ(a.path_M.size(), b.path_M.size());
+  ASSERT_EQ(a.path_M.size(), c.path_M.size());
+  for (std::size_t i = 0; i < a.path_M.size(); ++i) {
+    EXPECT_EQ(a.path_M[i], b.path_M[i]);
+    EXPECT_EQ(a.path_M[i], c.path_M[i]);
+  }
+}
+
+}  // namespace
+}  // namespace manava::navigation
