@@ -1,5 +1,16 @@
 # The `manava` command line: git-style subcommands, no reasoning of its own.
 file(GLOB MANAVA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Subcommands of a layer that is not built (MANAVA_SKIP_LAYERS) are left out with it.
+set(MANAVA_CLI_FILES_perspective cmd_perspective.cpp cmd_bench_perspective.cpp cmd_demo_perspective.cpp)
+set(MANAVA_CLI_FILES_navigation cmd_navigate.cpp cmd_bench_navigation.cpp)
+set(MANAVA_CLI_FILES_guide cmd_guide.cpp cmd_bench_guide.cpp cmd_demo_guide.cpp)
+foreach(layer perspective navigation guide)
+  if(NOT TARGET manava_${layer})
+    foreach(f ${MANAVA_CLI_FILES_${layer}})
+      list(REMOVE_ITEM MANAVA_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+    endforeach()
+  endif()
+endforeach()
 add_executable(manava ${MANAVA_CLI_SOURCES})
 target_compile_options(manava PRIVATE ${MANAVA_WARNINGS})
 target_link_libraries(manava PRIVATE manava::core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
