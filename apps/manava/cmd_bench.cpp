@@ -5,19 +5,12 @@
 
 namespace manava::cli {
 
-namespace {
-std::vector<BenchTarget>& targets() {
-  static std::vector<BenchTarget> t;
-  return t;
-}
-}  // namespace
-
 bool registerBenchTarget(std::string name, std::string description, Setup setup) {
-  targets().push_back({std::move(name), std::move(description), std::move(setup)});
+  registry<BenchTarget>().push_back({std::move(name), std::move(description), std::move(setup)});
   return true;
 }
 
-const std::vector<BenchTarget>& benchTargets() { return targets(); }
+const std::vector<BenchTarget>& benchTargets() { return registry<BenchTarget>(); }
 
 }  // namespace manava::cli
 

@@ -12,18 +12,11 @@
 
 namespace manava::cli {
 
-namespace {
-std::vector<DemoSectionSpec>& sectionRegistry() {
-  static std::vector<DemoSectionSpec> r;
-  return r;
-}
-}  // namespace
-
 bool registerDemoSection(DemoSectionSpec spec) {
-  sectionRegistry().push_back(std::move(spec));
+  registry<DemoSectionSpec>().push_back(std::move(spec));
   return true;
 }
-const std::vector<DemoSectionSpec>& demoSections() { return sectionRegistry(); }
+const std::vector<DemoSectionSpec>& demoSections() { return registry<DemoSectionSpec>(); }
 
 namespace {
 

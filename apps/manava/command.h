@@ -23,6 +23,14 @@ struct CommandSpec {
   Setup setup;
 };
 
+/// One process-wide list per kind of registration (commands, bench targets, demo sections), filled
+/// by static initialisers before main() and only read after it.
+template <class T>
+std::vector<T>& registry() {
+  static std::vector<T> r;
+  return r;
+}
+
 /// Registers a subcommand; used through MANAVA_COMMAND at namespace scope.
 bool registerCommand(CommandSpec spec);
 const std::vector<CommandSpec>& commands();

@@ -9,19 +9,12 @@
 
 namespace manava::cli {
 
-namespace {
-std::vector<CommandSpec>& registry() {
-  static std::vector<CommandSpec> r;
-  return r;
-}
-}  // namespace
-
 bool registerCommand(CommandSpec spec) {
-  registry().push_back(std::move(spec));
+  registry<CommandSpec>().push_back(std::move(spec));
   return true;
 }
 
-const std::vector<CommandSpec>& commands() { return registry(); }
+const std::vector<CommandSpec>& commands() { return registry<CommandSpec>(); }
 
 }  // namespace manava::cli
 

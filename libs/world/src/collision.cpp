@@ -86,16 +86,22 @@ struct CollisionWorld::Impl {
 };
 
 namespace {
+/// Collision objects of every link geometry of a model placed at link poses X (world or model frame).
+std::vector<CollisionObject> placeLinkObjects(const ModelCache& cache, const std::vector<Pose>& X) {
+  std::vector<CollisionObject> objs;
+  objs.reserve(cache.link_geoms.size());
+  for (std::size_t i = 0; i < cache.link_geoms.size(); ++i)
+    objs.emplace_back(cache.link_geoms[i].second, toFcl(X[cache.link_geoms[i].first] * cache.X_LG[i]));
+  return objs;
+}
+
 /// Pairs of links whose bodies touch in a reference configuration are allowed to touch always:
 /// they are adjacent segments modelled with overlapping primitives (MoveIt's SRDF does the same).
 void markTouchingPairs(const AgentModel& model, const Eigen::VectorXd& q, ModelCache& cache) {
   std::vector<Pose> X;
   forwardKinematics(model.kinematics, Pose::Identity(), q, X);
   const std::size_t n = cache.link_geoms.size();
-  std::vector<CollisionObject> objs;
-  objs.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    objs.emplace_back(cache.link_geoms[i].second, toFcl(X[cache.link_geoms[i].first] * cache.X_LG[i]));
+  const std::vector<CollisionObject> objs = placeLinkObjects(cache, X);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
       const int a = cache.link_geoms[i].first, b = cache.link_geoms[j].first;
@@ -199,10 +205,7 @@ bool CollisionWorld::selfCollides(const Scene& scene, AgentId agent, const std::
   const Agent& a = scene.agent(agent);
   const ModelCache& cache = impl_->cacheFor(*a.model);
   const std::size_t n = cache.link_geoms.size();
-  std::vector<CollisionObject> objs;
-  objs.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    objs.emplace_back(cache.link_geoms[i].second, toFcl(X_WL[cache.link_geoms[i].first] * cache.X_LG[i]));
+  const std::vector<CollisionObject> objs = placeLinkObjects(cache, X_WL);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
       const int la = cache.link_geoms[i].first, lb = cache.link_geoms[j].first;
