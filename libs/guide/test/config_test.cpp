@@ -1,1 +1,155 @@
+// The guide's parameters and state machine as data: the bundled file, strict loading errors,
+// and the hold/timeout semantics of the transition table.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "manava/core/file_io.h"
+#include "manava/guide/state_machine.h"
+
+namespace manava::guide {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string bundled() { return readTextFile(dataDir() / "guide" / "guide.yaml"); }
+
+GuideParams parse(const std::string& text) { return guideParamsFromYaml(parseYamlString(text, "guide.yaml")); }
+
+/// Replaces the first occurrence of `from` (which must exist) in the bundled file.
+std::string edited(const std::string& from, const std::string& to) {
+  std::string s = bundled();
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) s.replace(pos, from.size(), to);
+  return s;
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const InputError& e) {
+    return e.formatAll();
+  }
+  return "";
+}
+
+TEST(GuideParams, BundledFileHasTheThesisVarianceSets) {
+  const GuideParams p = defaultGuideParams();
+  EXPECT_DOUBLE_EQ(p.variances.mentor.var_x, 3.5);
+  EXPECT_DOUBLE_EQ(p.variances.mentor.var_y, 1.75);
+  EXPECT_NEAR(p.variances.mentor.var_angle, 2 * kPi / 3, 1e-6);
+  EXPECT_DOUBLE_EQ(p.variances.mentor.var_speed, 1.0);
+  EXPECT_NEAR(p.variances.narrow.var_angle, kPi, 1e-6);
+  EXPECT_NEAR(p.variances.resume.var_angle, kPi / 2, 1e-6);
+  EXPECT_DOUBLE_EQ(p.variances.resume.var_speed, 0.5);
+  EXPECT_NEAR(p.variances.passing.var_angle, 5 * kPi / 6, 1e-6);
+  EXPECT_NEAR(p.thresholds.deviate(), 3.357, 1e-3);
+  // Every non-final state has a way out; the table names the states of the issue.
+  for (GuideState s : {GuideState::kGuide, GuideState::kSlow, GuideState::kWait, GuideState::kDeviate, GuideState::kSearch}) {
+    EXPECT_FALSE(p.from(s).empty()) << toString(s);
+  }
+}
+
+TEST(GuideParams, UnknownTopLevelKeyIsRejected) {
+  EXPECT_THAT(errorOf(bundled() + "colour: blue\n"), HasSubstr("colour"));
+}
+
+TEST(GuideParams, UnknownStateNamesTheKeyAndTheChoices) {
+  const std::string e = errorOf(edited("{from: guide, to: done", "{from: mentorr, to: done"));
+  EXPECT_THAT(e, HasSubstr("from"));
+  EXPECT_THAT(e, HasSubstr("mentorr"));
+  EXPECT_THAT(e, HasSubstr("guide, slow, wait, deviate, search, break, done"));
+}
+
+TEST(GuideParams, UnknownTriggerIsRejected) {
+  const std::string e = errorOf(edited("trigger: goal_reached", "trigger: goal_reachd"));
+  EXPECT_THAT(e, HasSubstr("trigger"));
+  EXPECT_THAT(e, HasSubstr("goal_reachd"));
+}
+
+TEST(GuideParams, BadNumbersAreRejectedWithTheirKey) {
+  EXPECT_THAT(errorOf(edited("var_x: 3.5, var_y: 1.75, var_angle: 2.0943951", "var_x: -3.5, var_y: 1.75, var_angle: 2.0943951")),
+              HasSubstr("var_x"));
+  EXPECT_THAT(errorOf(edited("keep_mass: 0.35", "keep_mass: 1.35")), HasSubstr("keep_mass"));
+  EXPECT_THAT(errorOf(edited("keep_mass: 0.35", "keep_mass: 0.48")), HasSubstr("keep_mass < wait_mass"));
+  EXPECT_THAT(errorOf(edited("hold_s: 1.0", "hold_s: -1.0")), HasSubstr("hold_s"));
+}
+
+TEST(GuideParams, MissingReasonAndFinalStateSourcesAreRejected) {
+  EXPECT_THAT(errorOf(edited(", reason: \"goal reached\"}", "}")), HasSubstr("reason"));
+  EXPECT_THAT(errorOf(edited("{from: guide, to: done", "{from: break, to: done")), HasSubstr("non-final"));
+}
+
+TEST(GuideParams, StateWithoutAWayOutIsRejected) {
+  // Drop every transition out of search.
+  std::istringstream in(bundled());
+  std::string line;
+  std::string text;
+  while (std::getline(in, line)) {
+    if (line.find("{from: search") == std::string::npos) text += line + "\n";
+  }
+  EXPECT_THAT(errorOf(text), HasSubstr("transition out of state 'search'"));
+}
+
+TEST(GuideParams, MissingFileIsAnInputError) {
+  EXPECT_THROW(loadGuideParams("/nonexistent/guide.yaml"), InputError);
+}
+
+GuideParams tiny() {
+  GuideParams p;
+  p.transitions = {{GuideState::kGuide, GuideState::kWait, Trigger::kBeliefStop, 0.0, 0.0, "stop"},
+                   {GuideState::kWait, GuideState::kGuide, Trigger::kResumeOk, 0.5, 0.0, "resume"},
+                   {GuideState::kWait, GuideState::kBreak, Trigger::kDisengaged, 3.0, 0.0, "break"},
+                   {GuideState::kWait, GuideState::kDeviate, Trigger::kAlways, 0.0, 2.0, "timeout"}};
+  return p;
+}
+
+TEST(StateMachine, HoldCountsFromStateEntryNotBefore) {
+  const GuideParams p = tiny();
+  StateMachine sm(p);
+  TriggerValues tv;
+  tv[Trigger::kResumeOk] = true;  // true already while guiding
+  EXPECT_FALSE(sm.update(0.0, tv));
+  tv[Trigger::kBeliefStop] = true;
+  ASSERT_TRUE(sm.update(0.1, tv));
+  EXPECT_EQ(sm.state(), GuideState::kWait);
+  tv[Trigger::kBeliefStop] = false;
+  EXPECT_FALSE(sm.update(0.3, tv));  // resume has held 0.2 s since entering wait
+  const auto c = sm.update(0.6, tv);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->state, GuideState::kGuide);
+  EXPECT_EQ(c->reason, "resume");
+}
+
+TEST(StateMachine, TimeoutAndPersistentDisengagement) {
+  const GuideParams p = tiny();
+  StateMachine sm(p);
+  TriggerValues tv;
+  tv[Trigger::kBeliefStop] = true;
+  tv[Trigger::kAlways] = true;
+  sm.update(1.0, tv);
+  ASSERT_EQ(sm.state(), GuideState::kWait);
+  // Disengaged since t = -5 (an earlier state): its 3 s hold is already met.
+  tv[Trigger::kDisengaged] = true;
+  tv.disengaged_since_s = -5.0;
+  const auto c = sm.update(1.1, tv);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->state, GuideState::kBreak);
+  EXPECT_FALSE(sm.update(2.0, tv));  // break is final
+  // Without the disengagement, the after_s timeout of wait fires at 2 s in the state.
+  StateMachine sm2(p);
+  TriggerValues tv2;
+  tv2[Trigger::kBeliefStop] = true;
+  tv2[Trigger::kAlways] = true;
+  sm2.update(0.0, tv2);
+  EXPECT_FALSE(sm2.update(1.9, tv2));
+  const auto c2 = sm2.update(2.0, tv2);
+  ASSERT_TRUE(c2);
+  EXPECT_EQ(c2->state, GuideState::kDeviate);
+}
+
+}  // namespace
+}  // namespace manava::guide
