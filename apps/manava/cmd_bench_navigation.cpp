@@ -31,6 +31,12 @@ MANAVA_BENCH_TARGET("navigation", "planners x scenarios x social metrics (script
         const Metrics& m = r.metrics;
         totals[toString(k)][set] += m.weighted_discomfort;
         totals[toString(k)][set + "_collisions"] += m.collisions;
+        totals[toString(k)][set + "_collisions_robot_caused"] += m.collisions_robot_caused;
+        totals[toString(k)][set + "_collisions_person_caused"] += m.collisions_person_caused;
+        totals[toString(k)][set + "_discomfort_I"] += m.discomfort.weighted_physical;
+        totals[toString(k)][set + "_discomfort_II"] += m.discomfort.weighted_unexpected;
+        totals[toString(k)][set + "_discomfort_III"] += m.discomfort.weighted_unintuitive;
+        totals[toString(k)][set + "_success"] += m.success;
         nlohmann::json run{{"planner", toString(k)}, {"scenario", s.name}, {"set", set}};
         for (const auto& [name, v] : metricFields(m)) run["metrics"][name] = v;
         run["metrics"]["success"] = m.success;
@@ -52,6 +58,11 @@ MANAVA_BENCH_TARGET("navigation", "planners x scenarios x social metrics (script
         std::printf("total %-9s", planner.c_str());
         for (const auto& [set, v] : sets) std::printf("  %s=%.1f", set.c_str(), v);
         std::printf("\n");
+      }
+      for (const char* set : {"scripted", "replay"}) {
+        const double prr = totals["reactive"][set];
+        if (prr > 0) std::printf("%s: social discomfort %.1f vs reactive %.1f: %.0f %% lower\n", set, totals["social"][set], prr,
+                                 100.0 * (1.0 - totals["social"][set] / prr));
       }
     }
     return 0;

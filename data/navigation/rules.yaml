@@ -9,6 +9,7 @@ robot:
   max_speed_mps: 1.0
   max_accel_mps2: 1.0
   max_turn_rate_rps: 2.0
+  max_reverse_speed_mps: 0.3   # the social robot may back off from a person walking at it; 0 forbids reversing
 proximity:                 # semi-axes in the person frame (spec §3.2 table)
   intimate: {front_m: 0.45, back_m: 0.45, side_m: 0.45}
   personal: {front_m: 1.2, back_m: 0.5, side_m: 0.7}   # 1.2 m minimum social distance, 0.7 m lateral passing distance

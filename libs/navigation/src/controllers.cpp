@@ -166,7 +166,8 @@ RobotCommand NavigationController::follow(const WorldView& view) {
   cmd.v_mps = rules_.robot.nominal_speed_mps * std::max(0.0, std::cos(err)) * std::min(1.0, to_goal / 0.6 + 0.2);
   if (std::abs(err) > 1.0) cmd.v_mps = 0.0;  // turn in place first
   if (waiting_) cmd.v_mps = 0.0;
-  // Safety layer shared by every robot: stop for a body right ahead.
+  if (kind_ == PlannerKind::kSocial && params_.safety.enabled) return safetyFilter(view, cmd);
+  // Safety layer of the baselines: stop for a body right ahead.
   const Vec2 fwd(std::cos(view.robot.theta_rad), std::sin(view.robot.theta_rad));
   for (std::size_t i = 0; i < view.people.size(); ++i) {
     if (!view.visible[i]) continue;

@@ -126,16 +126,22 @@ void personEvents(const MetricsContext& c, const std::vector<TrajectorySample>& 
 }
 
 int countCollisions(const MetricsContext& c, const SimResult& run, const std::vector<TrajectorySample>& robot,
-                    const std::vector<std::vector<TrajectorySample>>& people) {
+                    const std::vector<std::vector<TrajectorySample>>& people, Metrics& m) {
   const double rr = c.rules.robot.radius_m;
   int count = 0;
   bool in_contact = false;
   for (std::size_t k = 0; k < robot.size(); ++k) {
     bool contact = false;
+    bool robot_closing = false;
     for (std::size_t i = 0; i < people.size(); ++i) {
       if (k < people[i].size() && people[i][k].active &&
-          (people[i][k].p_M - robot[k].p_M).norm() < rr + run.person_radii[i]) contact = true;
+          (people[i][k].p_M - robot[k].p_M).norm() < rr + run.person_radii[i]) {
+        contact = true;
+        const Vec2 d = people[i][k].p_M - robot[k].p_M;
+        if (d.norm() > 1e-9 && robot[k].v_M.dot(d.normalized()) > Metrics::kRobotClosingMps) robot_closing = true;
+      }
     }
+    const bool person_contact = contact;
     // Static: any blocked cell centre inside the robot disc (true map).
     const Cell lo = c.map.cellAt(robot[k].p_M - Vec2::Constant(rr));
     const Cell hi = c.map.cellAt(robot[k].p_M + Vec2::Constant(rr));
@@ -144,7 +150,12 @@ int countCollisions(const MetricsContext& c, const SimResult& run, const std::ve
         if (c.map.blocked({x, y}) && (c.map.centre({x, y}) - robot[k].p_M).norm() < 0.9 * rr) contact = true;
       }
     }
-    if (contact && !in_contact) ++count;
+    if (contact && !in_contact) {
+      ++count;
+      // A wall contact is always the robot's doing; a person contact is when it was closing in.
+      if (!person_contact || robot_closing) ++m.collisions_robot_caused;
+      else ++m.collisions_person_caused;
+    }
     in_contact = contact;
   }
   return count;
@@ -187,7 +198,7 @@ Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
   motionMetrics(robot, dt, m);
   m.shortest_length_m = c.shortest_length_m;
   m.path_ratio = c.shortest_length_m > 1e-9 ? m.path_length_m / c.shortest_length_m : 0.0;
-  m.collisions = countCollisions(c, run, robot, people);
+  m.collisions = countCollisions(c, run, robot, people, m);
   // Closest-person distance, centre to centre.
   double min_d = std::numeric_limits<double>::infinity(), sum_d = 0.0;
   int nd = 0;
@@ -261,6 +272,7 @@ std::vector<std::pair<std::string, double>> metricFields(const Metrics& m) {
           {"path_irregularity_rad_per_m", m.path_irregularity_rad_per_m}, {"plan_ms", m.plan_ms_mean},
           {"plan_ms_p95", m.plan_ms_p95}, {"plan_ms_max", m.plan_ms_max}, {"replans", m.replans},
           {"discomfort_physical", m.discomfort.weighted_physical}, {"discomfort_unexpected", m.discomfort.weighted_unexpected},
-          {"discomfort_unintuitive", m.discomfort.weighted_unintuitive}, {"weighted_discomfort", m.weighted_discomfort}};
+          {"discomfort_unintuitive", m.discomfort.weighted_unintuitive}, {"weighted_discomfort", m.weighted_discomfort},
+          {"collisions_robot_caused", m.collisions_robot_caused}, {"collisions_person_caused", m.collisions_person_caused}};
 }
 }  // namespace manava::navigation

@@ -113,7 +113,10 @@ std::vector<Scenario> replayScenarios(const std::filesystem::path& data, int pai
       s.goal_M = nearestFree(g, st, centre + sg[static_cast<std::size_t>(k)].second, 0.5);
       const Vec2 d = s.goal_M - s.start.p_M;
       s.start.theta_rad = std::atan2(d.y(), d.x());
-      s.max_time_s = 60.0;
+      // Enough time for the walk around the walls (1.5× the shortest path at the nominal speed):
+      // a fixed 60 s made the first pair (44 m around the building's core) infeasible for every robot.
+      const RuleSet defaults;
+      s.max_time_s = std::max(60.0, 1.5 * shortestLength(s, defaults, st) / defaults.robot.nominal_speed_mps);
       addTracks(s, tracks, &st);
       out.push_back(std::move(s));
     }

@@ -64,13 +64,15 @@ RuleSet ruleSetFromYaml(const YamlValue& doc) {
     flag("C1", r.enabled.c1); flag("C2", r.enabled.c2); flag("C3", r.enabled.c3);
   }
   if (auto v = doc.find("robot")) {
-    v->allowOnly({"radius_m", "margin_m", "nominal_speed_mps", "max_speed_mps", "max_accel_mps2", "max_turn_rate_rps"});
+    v->allowOnly({"radius_m", "margin_m", "nominal_speed_mps", "max_speed_mps", "max_accel_mps2", "max_turn_rate_rps",
+                  "max_reverse_speed_mps"});
     readDouble(*v, "radius_m", r.robot.radius_m);
     readDouble(*v, "margin_m", r.robot.margin_m, false);
     readDouble(*v, "nominal_speed_mps", r.robot.nominal_speed_mps);
     readDouble(*v, "max_speed_mps", r.robot.max_speed_mps);
     readDouble(*v, "max_accel_mps2", r.robot.max_accel_mps2);
     readDouble(*v, "max_turn_rate_rps", r.robot.max_turn_rate_rps);
+    readDouble(*v, "max_reverse_speed_mps", r.robot.max_reverse_speed_mps, false);
     if (r.robot.nominal_speed_mps > r.robot.max_speed_mps) v->at("nominal_speed_mps").fail("a speed <= max_speed_mps", v->at("nominal_speed_mps").describe());
   }
   if (auto v = doc.find("proximity")) {

@@ -159,6 +159,11 @@ double shortestLength(const Scenario& s, const RuleSet& rules, const Structure& 
 }
 
 ScenarioRun runScenario(const Scenario& s, PlannerKind planner, const RuleSet& rules, std::uint64_t seed) {
+  return runScenario(s, planner, rules, seed, ControllerParams{});
+}
+
+ScenarioRun runScenario(const Scenario& s, PlannerKind planner, const RuleSet& rules, std::uint64_t seed,
+                        const ControllerParams& params) {
   SimConfig cfg;
   cfg.max_time_s = s.max_time_s;
   cfg.seed = seed;
@@ -179,7 +184,7 @@ ScenarioRun runScenario(const Scenario& s, PlannerKind planner, const RuleSet& r
   }
   for (const auto& [c, r] : s.hidden_obstacles) sim.addHiddenObstacle(c, r);
   sim.setRobot(s.start, s.goal_M);
-  NavigationController ctl(planner, rules, {}, seed);
+  NavigationController ctl(planner, rules, params, seed);
   ScenarioRun out;
   out.scenario = s.name;
   out.planner = planner;

@@ -76,7 +76,7 @@ void Simulation::updateVisibility() {
 void Simulation::integrate(const RobotCommand& cmd) {
   const RobotParams& rp = rules_.robot;
   const double dt = config_.dt_s;
-  const double v_target = std::clamp(cmd.v_mps, 0.0, rp.max_speed_mps);
+  const double v_target = std::clamp(cmd.v_mps, -std::max(0.0, rp.max_reverse_speed_mps), rp.max_speed_mps);
   const double dv = std::clamp(v_target - robot_.v_mps, -rp.max_accel_mps2 * dt, rp.max_accel_mps2 * dt);
   robot_.v_mps += dv;
   robot_.w_rps = std::clamp(cmd.w_rps, -rp.max_turn_rate_rps, rp.max_turn_rate_rps);

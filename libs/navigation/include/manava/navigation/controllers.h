@@ -12,6 +12,29 @@
 
 namespace manava::navigation {
 
+/// Local safety layer of the social robot, after the dynamic window approach (Fox, Burgard and
+/// Thrun 1997) with time to collision: admissible (v, w) commands are sampled, each rolled out at
+/// constant command (accelerations limited) against the people's linear prediction and the known
+/// walls. The tracking command passes unchanged when its rollout keeps `comfort_gap_m`; otherwise
+/// the cheapest admissible sample (closest to the tracking command, larger gaps preferred) is
+/// taken; when no sample is admissible the one whose collision comes latest (then the largest
+/// final gap) is taken — stopping, swerving or backing off from a person who walks at the robot
+/// (replayed people do not react). Gaps are body to body: centre distance minus both radii.
+struct SafetyParams {
+  bool enabled = true;               ///< the social robot only; baselines keep the plain stop rule
+  double activation_gap_m = 5.0;     ///< people farther (gap) than this are ignored
+  double horizon_s = 3.0;            ///< rollout length against people
+  double wall_horizon_s = 1.0;       ///< rollout length against walls (the path itself is collision-free)
+  double rollout_dt_s = 0.1;
+  double contact_gap_m = 0.1;        ///< a rollout collides when a gap falls below this
+  double comfort_gap_m = 0.6;        ///< the tracking command is kept when its gaps stay above this
+  int speed_samples = 6;             ///< forward speeds in [0, RobotParams::max_speed_mps]
+  int turn_samples = 9;              ///< turn rates in [-max, max]
+  double reverse_speed_mps = 0.3;    ///< backing-off speed (also limited by RobotParams::max_reverse_speed_mps)
+  double turn_weight = 0.3;          ///< cost per rad/s of turn-rate change vs the tracking command
+  double gap_weight = 3.0;           ///< cost per metre that the smallest gap lacks to comfort_gap_m
+};
+
 /// Timing and tracking settings of the controllers.
 struct ControllerParams {
   double check_period_s = 0.2;       ///< how often the path is checked against people
@@ -23,6 +46,7 @@ struct ControllerParams {
   double reactive_collision_margin_m = 0.1;
   double safety_stop_margin_m = 0.1; ///< stop when a person's body is this close ahead (all robots)
   double plan_deadline_s = 0.5;
+  SafetyParams safety;               ///< local safety layer (social robot)
 };
 
 /// One controller class for the four planners (PlannerKind), so every robot in a comparison
@@ -47,6 +71,7 @@ class NavigationController : public RobotController {
   bool reactiveCollisionPredicted(const WorldView& view) const;
   bool pathBlocked(const WorldView& view) const;
   RobotCommand follow(const WorldView& view);
+  RobotCommand safetyFilter(const WorldView& view, const RobotCommand& desired) const;
 
   PlannerKind kind_;
   RuleSet rules_;

@@ -50,6 +50,12 @@ struct Metrics {
   int replans = 0;
   DiscomfortBreakdown discomfort;
   double weighted_discomfort = 0.0;
+  /// Collisions split by who closed the gap at the first contact step: robot-caused when the
+  /// robot's velocity towards the person (or obstacle) exceeded kRobotClosingMps, else a person
+  /// walking into a stopped / retreating robot. collisions = robot_caused + person_caused.
+  int collisions_robot_caused = 0;
+  int collisions_person_caused = 0;
+  static constexpr double kRobotClosingMps = 0.1;
 };
 
 /// What the metrics need besides the run: the true map (walls for visibility and collisions),

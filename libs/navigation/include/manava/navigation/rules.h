@@ -54,6 +54,7 @@ struct RobotParams {
   double max_speed_mps = 1.0;
   double max_accel_mps2 = 1.0;
   double max_turn_rate_rps = 2.0;
+  double max_reverse_speed_mps = 0.3;  ///< backing off (the social robot's safety layer); 0 forbids reversing
 };
 
 /// Group detection (spec §8; thresholds are GAPs, INTERP values).

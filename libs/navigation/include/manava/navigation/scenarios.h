@@ -57,6 +57,9 @@ struct ScenarioRun {
 };
 
 ScenarioRun runScenario(const Scenario& s, PlannerKind planner, const RuleSet& rules, std::uint64_t seed = 1);
+/// The same with explicit controller settings (e.g. the safety layer switched off or tuned).
+ScenarioRun runScenario(const Scenario& s, PlannerKind planner, const RuleSet& rules, std::uint64_t seed,
+                        const ControllerParams& params);
 
 /// Shortest (string-pulled A*) length from start to goal on the scenario's known map.
 double shortestLength(const Scenario& s, const RuleSet& rules, const Structure& structure);
