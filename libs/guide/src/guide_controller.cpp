@@ -228,7 +228,9 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
   tv[Trigger::kInKeepBand] = visible && d < th.keep();
   tv[Trigger::kInSlowBand] = visible && d >= th.keep() && d < th.wait();
   tv[Trigger::kBeliefStop] = visible && (d >= th.wait() || speedScale(d, th) < params_.stop_speed_fraction);
-  tv[Trigger::kResumeOk] = visible && d_resume < th.wait();
+  // Resume: the tightened belief at the resume speed is inside 45 % (the person walks on with the
+  // robot), or a standing person is already inside the keep region (it waits for the robot).
+  tv[Trigger::kResumeOk] = visible && (d_resume < th.wait() || (!h.moving(moving) && d < th.keep()));
   const Vec2 to_robot = robot.p_M - h.p_M;
   const double closing = to_robot.norm() > 1e-6 ? h.v_M.dot(to_robot.normalized()) : 0.0;
   // Leave-taking: outside the no-deviation region (the passing set and its 55 % region while the

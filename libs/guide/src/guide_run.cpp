@@ -46,7 +46,8 @@ void checkFree(const navigation::OccupancyGrid& map, const navigation::Structure
   }
 }
 
-GuideMetrics computeGuideMetrics(const GuideRun& run, const GuideParams& p, double shortest_m, bool has_truth) {
+GuideMetrics computeGuideMetrics(const GuideRun& run, const GuideParams& p, double shortest_m, bool has_truth,
+                                 const navigation::OccupancyGrid& map) {
   GuideMetrics m;
   const auto& R = run.sim.robot;
   const auto& H = run.sim.people.empty() ? std::vector<navigation::TrajectorySample>{} : run.sim.people[0];
@@ -91,7 +92,8 @@ GuideMetrics computeGuideMetrics(const GuideRun& run, const GuideParams& p, doub
     double reengaged_at = -1.0;
     for (std::size_t k = 0; k < std::min(R.size(), H.size()); ++k) {
       if (R[k].t_s < ph.t_s) continue;
-      const double d = H[k].active ? mentorDistance(R[k], H[k], p) : 1e9;
+      // Re-engaged needs both: inside the belief and in line of sight (the robot must see it).
+      const double d = H[k].active && navigation::lineOfSight(map, R[k].p_M, H[k].p_M) ? mentorDistance(R[k], H[k], p) : 1e9;
       if (!away) {
         away = d >= th_out;
         continue;
@@ -106,7 +108,8 @@ GuideMetrics computeGuideMetrics(const GuideRun& run, const GuideParams& p, doub
         inside_since = -1.0;
       }
     }
-    away_spans.emplace_back(ph.t_s, reengaged_at >= 0 ? reengaged_at : 1e18);
+    // The episode lasts until the re-engagement is confirmed (1 s inside).
+    away_spans.emplace_back(ph.t_s, reengaged_at >= 0 ? reengaged_at + 1.0 : 1e18);
     if (!away) continue;
     ++m.leave_episodes;
     if (reengaged_at >= 0) {
@@ -229,7 +232,22 @@ GuideRun runGuide(const GuideScenario& sc, ControllerKind kind, std::uint64_t se
   } else {
     auto b = std::make_unique<GuidedPerson>(sc.person, seed, sc.stochastic);
     guided = b.get();
-    const navigation::PersonState s0 = b->initialState(sc.from_M, theta);
+    navigation::PersonState s0 = b->initialState(sc.from_M, theta);
+    // A wall behind the start: place the person at the nearest free spot the robot can see.
+    const auto placeable = [&](const Vec2& q) {
+      return sim.structure().clearance(sim.knownMap(), q) >= 0.4 && navigation::lineOfSight(sim.knownMap(), sc.from_M, q);
+    };
+    if (!placeable(s0.p_M)) {
+      const Vec2 f(std::cos(theta), std::sin(theta));
+      const Vec2 l(-f.y(), f.x());
+      for (const Vec2& off : {Vec2(-1.3 * f + 0.6 * l), Vec2(-1.3 * f - 0.6 * l), Vec2(-0.9 * l), Vec2(0.9 * l),
+                              Vec2(-0.8 * f), Vec2(-0.2 * f + 1.2 * l), Vec2(-0.2 * f - 1.2 * l)}) {
+        if (placeable(sc.from_M + off)) {
+          s0.p_M = sc.from_M + off;
+          break;
+        }
+      }
+    }
     sim.addPerson(s0, std::move(b));
   }
 
@@ -267,7 +285,7 @@ GuideRun runGuide(const GuideScenario& sc, ControllerKind kind, std::uint64_t se
   }
   if (chaser) run.chase_starts = chaser->chases();
   if (guided) run.person_phases = guided->timeline();
-  run.metrics = computeGuideMetrics(run, params, shortest, guided != nullptr);
+  run.metrics = computeGuideMetrics(run, params, shortest, guided != nullptr, sim.knownMap());
   return run;
 }
 

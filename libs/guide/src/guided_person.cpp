@@ -322,6 +322,10 @@ void GuidedPerson::step(const navigation::WorldView& view, navigation::PersonSta
       if (v.norm() > ph->speed_mps) v = v.normalized() * ph->speed_mps;
       if (v.norm() < 0.05) v = Vec2::Zero();
       moveToward(view, self, v);
+      if (self.v_M.norm() < 0.2) {
+        // Standing beside or behind the robot: turn toward the robot's direction of travel.
+        self.facing_rad = wrapAngle(self.facing_rad + std::clamp(wrapAngle(view.robot.theta_rad - self.facing_rad), -0.15, 0.15));
+      }
       break;
     }
   }
