@@ -312,7 +312,8 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
   if (visible) {
     const Vec2 fwd(std::cos(robot.theta_rad), std::sin(robot.theta_rad));
     const Vec2 rel = h.p_M - robot.p_M;
-    if (rel.dot(fwd) > 0 && rel.norm() < rules_.robot.radius_m + h.radius_m + 0.35) cmd.v_mps = 0.0;
+    // Only a person in the way (within ±45° ahead) stops the robot; one beside it does not.
+    if (rel.dot(fwd) > 0.7 * rel.norm() && rel.norm() < rules_.robot.radius_m + h.radius_m + 0.35) cmd.v_mps = 0.0;
   }
   return cmd;
 }
