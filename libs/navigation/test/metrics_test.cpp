@@ -1,0 +1,152 @@
+// Social metrics on hand-made trajectories: zone times, passes and their side, the weighted
+// discomfort weights, collision attribution.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "manava/navigation/metrics.h"
+
+namespace manava::navigation {
+namespace {
+
+/// Open 20 m × 10 m box (clearance everywhere far above the 1.25 m narrow limit at y ≈ 4–6).
+OccupancyGrid openBox() {
+  OccupancyGrid g(400, 200, 0.05);
+  g.fillRect({0, 0}, {20, 0.05}, CellState::kOccupied);
+  g.fillRect({0, 9.95}, {20, 10}, CellState::kOccupied);
+  g.fillRect({0, 0}, {0.05, 10}, CellState::kOccupied);
+  g.fillRect({19.95, 0}, {20, 10}, CellState::kOccupied);
+  return g;
+}
+
+/// Straight motion from a at velocity v, sampled every 0.1 s for `duration` seconds.
+std::vector<TrajectorySample> line(const Vec2& a, const Vec2& v, double duration, double facing) {
+  std::vector<TrajectorySample> out;
+  for (int k = 0; k * 0.1 <= duration + 1e-9; ++k) {
+    out.push_back({k * 0.1, a + (k * 0.1) * v, v, v.norm() > 0 ? std::atan2(v.y(), v.x()) : facing, true});
+  }
+  return out;
+}
+
+SimResult runWith(std::vector<TrajectorySample> robot, std::vector<TrajectorySample> person) {
+  SimResult r;
+  r.success = true;
+  r.time_s = robot.back().t_s;
+  r.robot = std::move(robot);
+  r.person_ids = {1};
+  r.person_radii = {0.25};
+  r.people = {std::move(person)};
+  return r;
+}
+
+struct Fixture {
+  OccupancyGrid map = openBox();
+  Structure structure = buildStructure(map);
+  RuleSet rules;
+  Metrics compute(const SimResult& r) const { return computeMetrics(r, MetricsContext{map, structure, rules, 20.0, 0.1}); }
+};
+
+TEST(Metrics, ZoneTimesOfAStraightPassInFrontOfAStandingPerson) {
+  // Person at (10, 5) facing +y; the robot crosses 1.0 m in front of them at 1 m/s along x.
+  // Personal region (front 1.2, side 0.7): |x - 10| <= 0.7 sqrt(1 - (1/1.2)²) = 0.387 m;
+  // social (front 3.5, side 1.5): |x - 10| <= 1.5 sqrt(1 - (1/3.5)²) = 1.437 m. Samples every
+  // 0.1 m: 7 inside personal (0.7 s), 29 inside social of which 22 not personal (2.2 s).
+  Fixture f;
+  const SimResult r = runWith(line({1, 6}, {1, 0}, 18, 0), line({10, 5}, {0, 0}, 18, kPi / 2));
+  const Metrics m = f.compute(r);
+  EXPECT_NEAR(m.personal_time_s, 0.7, 1e-9);
+  EXPECT_NEAR(m.social_time_s, 2.2, 1e-9);
+  EXPECT_EQ(m.intimate_time_s, 0.0);
+  EXPECT_NEAR(m.min_person_distance_m, 1.0, 1e-9);
+  EXPECT_EQ(m.collisions, 0);
+  // One entry into personal space, in front (16.7° off the heading), open space: W4 = 3.
+  EXPECT_EQ(m.discomfort.physical, 1);
+  EXPECT_DOUBLE_EQ(m.discomfort.weighted_physical, 3.0);
+  EXPECT_DOUBLE_EQ(m.weighted_discomfort, 3.0);
+  EXPECT_EQ(m.passes, 0);  // a standing person is not "passed" (only moving people)
+}
+
+TEST(Metrics, WeightsAreReadFromTheRuleSetByEventType) {
+  Fixture f;
+  f.rules.weights = {10, 20, 40, 30, 50, 60, 70, 80, 90, 100};
+  const Metrics front = f.compute(runWith(line({1, 6}, {1, 0}, 18, 0), line({10, 5}, {0, 0}, 18, kPi / 2)));
+  EXPECT_DOUBLE_EQ(front.weighted_discomfort, 30.0);  // I, front, open = W4
+  // From behind, 0.5 m to the right of a person facing +y: the robot enters personal space at
+  // the side/rear (I, side, open = W2) unseen, then comes into the 100° field of view while still
+  // inside it (II, person standing = W6).
+  const Metrics side = f.compute(runWith(line({10.5, 0.5}, {0, 1}, 9, 0), line({10, 5}, {0, 0}, 9, kPi / 2)));
+  EXPECT_EQ(side.discomfort.physical, 1);
+  EXPECT_DOUBLE_EQ(side.discomfort.weighted_physical, 20.0);
+  EXPECT_EQ(side.discomfort.unexpected, 1);
+  EXPECT_DOUBLE_EQ(side.discomfort.weighted_unexpected, 60.0);
+  EXPECT_EQ(side.surprise_events, 1);
+}
+
+TEST(Metrics, HeadOnPassOnThePersonsLeftIsCorrect) {
+  // Person walks -x along y = 5, so their left is -y; the robot walks +x along y = 4.
+  Fixture f;
+  const Metrics m = f.compute(runWith(line({2, 4}, {1, 0}, 12, 0), line({18, 5}, {-1, 0}, 12, kPi)));
+  EXPECT_EQ(m.passes, 1);
+  EXPECT_EQ(m.correct_side_passes, 1);
+  EXPECT_NEAR(m.min_lateral_pass_m, 1.0, 1e-9);
+  EXPECT_EQ(m.personal_time_s, 0.0);
+  EXPECT_DOUBLE_EQ(m.weighted_discomfort, 0.0);
+}
+
+TEST(Metrics, HeadOnPassOnThePersonsRightIsUnintuitive) {
+  // The mirror image: the robot on y = 6 passes on the person's right, coming from their front,
+  // in open space: III front open = W10 = 1.
+  Fixture f;
+  const Metrics m = f.compute(runWith(line({2, 6}, {1, 0}, 12, 0), line({18, 5}, {-1, 0}, 12, kPi)));
+  EXPECT_EQ(m.passes, 1);
+  EXPECT_EQ(m.correct_side_passes, 0);
+  EXPECT_EQ(m.discomfort.unintuitive, 1);
+  EXPECT_DOUBLE_EQ(m.discomfort.weighted_unintuitive, 1.0);
+  // Left-hand traffic flips the ideal side.
+  f.rules.traffic = TrafficSide::kLeft;
+  const Metrics l = f.compute(runWith(line({2, 6}, {1, 0}, 12, 0), line({18, 5}, {-1, 0}, 12, kPi)));
+  EXPECT_EQ(l.correct_side_passes, 1);
+  EXPECT_DOUBLE_EQ(l.weighted_discomfort, 0.0);
+}
+
+TEST(Metrics, OvertakingOnTheRightFromBehindWeighsW8) {
+  // Person walks +x at 0.5 m/s on y = 5; the robot at 1 m/s on y = 6 (the person's left is +y:
+  // correct) and on y = 4 (their right: wrong, from behind, open: W8 = 3).
+  Fixture f;
+  const Metrics ok = f.compute(runWith(line({1, 6}, {1, 0}, 14, 0), line({5, 5}, {0.5, 0}, 14, 0)));
+  EXPECT_EQ(ok.passes, 1);
+  EXPECT_EQ(ok.correct_side_passes, 1);
+  const Metrics bad = f.compute(runWith(line({1, 4}, {1, 0}, 14, 0), line({5, 5}, {0.5, 0}, 14, 0)));
+  EXPECT_EQ(bad.passes, 1);
+  EXPECT_EQ(bad.correct_side_passes, 0);
+  EXPECT_DOUBLE_EQ(bad.discomfort.weighted_unintuitive, 3.0);
+}
+
+TEST(Metrics, CollisionsAreAttributedToWhoClosedTheGap) {
+  Fixture f;
+  // The robot drives into a standing person: robot-caused.
+  const Metrics drive = f.compute(runWith(line({2, 5}, {1, 0}, 10, 0), line({10, 5}, {0, 0}, 10, 0)));
+  EXPECT_GE(drive.collisions, 1);
+  EXPECT_EQ(drive.collisions_robot_caused, drive.collisions);
+  // A person walks into the standing robot: person-caused.
+  const Metrics walk = f.compute(runWith(line({10, 5}, {0, 0}, 10, 0), line({2, 5}, {1, 0}, 10, 0)));
+  EXPECT_GE(walk.collisions, 1);
+  EXPECT_EQ(walk.collisions_person_caused, walk.collisions);
+  EXPECT_EQ(walk.collisions_robot_caused, 0);
+}
+
+TEST(Metrics, PathRatioAndPlanTimes) {
+  Fixture f;
+  SimResult r = runWith(line({1, 1}, {1, 0}, 10, 0), line({15, 9}, {0, 0}, 10, 0));
+  r.plan_ms = {1.0, 2.0, 3.0, 4.0, 10.0};
+  const Metrics m = f.compute(r);
+  EXPECT_NEAR(m.path_length_m, 10.0, 1e-9);
+  EXPECT_NEAR(m.path_ratio, 0.5, 1e-9);  // shortest given as 20 m
+  EXPECT_DOUBLE_EQ(m.plan_ms_mean, 4.0);
+  EXPECT_DOUBLE_EQ(m.plan_ms_max, 10.0);
+  EXPECT_NEAR(m.plan_ms_p95, 4.0 + 0.8 * 6.0, 1e-12);  // linear interpolation between 4 and 10
+  EXPECT_NEAR(m.mean_jerk_mps3, 0.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace manava::navigation
