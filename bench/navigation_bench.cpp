@@ -1,5 +1,6 @@
-// Planning time of the socially-aware planner on the LAAS map (or the bundled synthetic hall when
-// shared data is absent), beside plain A* in the same binary; the ratio is a counter.
+// Planning time of the socially-aware planner on the LAAS map (or the bundled synthetic map
+// data/maps/corridor_door_hall when shared data is absent), beside plain A* in the same binary;
+// the ratio is a counter. Cold = every cache dropped first; warm/replan = goal field cached.
 #include <benchmark/benchmark.h>
 
 #include <optional>
@@ -22,8 +23,11 @@ const Fixture& fixture() {
   static const Fixture f = [] {
     Fixture x;
     const auto laas = manava::sharedDataDir() / "maps" / "laas" / "map.yaml";
+    const auto bundled = manava::dataDir() / "maps" / "corridor_door_hall.yaml";
     if (!manava::sharedDataDir().empty() && std::filesystem::exists(laas)) {
       x.map = loadRosMap(laas);
+    } else if (std::filesystem::exists(bundled)) {
+      x.map = loadRosMap(bundled);  // hall + corridor + door + room, shipped in data/maps
     } else {
       x.map = scriptedScenario("wide_hall")->map;
     }

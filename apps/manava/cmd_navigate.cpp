@@ -73,14 +73,27 @@ MANAVA_COMMAND("navigate", "plan and simulate a robot run on a ROS map with opti
     if (!o->humans.empty()) {
       const auto off = parseNumbers(o->offset, "--humans-offset", 2, 2);
       TrackPlacement pl{{off[0], off[1]}, manava::deg2rad(o->rotation_deg), o->time_offset};
+      int dropped = 0;
       for (const Track& t : placeTracks(loadTracksCsv(o->humans), pl)) {
         if (t.end() < 0.0) continue;
+        // A recorded walker placed where this map has walls or unknown space would walk through
+        // them: such tracks are left out (and counted), as in the replay scenarios.
+        bool on_free = true;
+        for (const auto& q : t.p) on_free = on_free && !s.map.blocked(s.map.cellAt(q));
+        if (!on_free) {
+          ++dropped;
+          continue;
+        }
         PersonSpec p;
         p.kind = PersonSpec::Kind::kReplay;
         p.track = t;
         p.initial.id = t.id;
         p.initial.p_M = t.positionAt(0.0);
+        p.initial.v_M = t.velocityAt(0.0);
         s.people.push_back(p);
+      }
+      if (dropped > 0) {
+        std::fprintf(stderr, "manava navigate: %d of the tracks cross blocked or unknown cells of the map and were left out\n", dropped);
       }
     }
     const ScenarioRun r = runScenario(s, *plannerKindFromString(o->planner), rules, o->seed);

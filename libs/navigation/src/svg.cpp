@@ -67,6 +67,10 @@ std::string renderSvg(const OccupancyGrid& g, const Structure& s, const RuleSet&
     }
     polyline(pts, col, 0.8);
   };
+  auto disc = [&](const Vec2& c, double r_m, const char* fill, const std::string& title) {
+    o << "<circle cx=\"" << X(c) << "\" cy=\"" << Y(c) << "\" r=\"" << r_m / res << "\" fill=\"" << fill << "\"><title>" << title
+      << "</title></circle>\n";
+  };
   if (run) {
     for (std::size_t i = 0; i < run->people.size(); ++i) {
       std::vector<Vec2> tr;
@@ -74,12 +78,38 @@ std::string renderSvg(const OccupancyGrid& g, const Structure& s, const RuleSet&
         if (sm.active) tr.push_back(sm.p_M);
       }
       polyline(tr, "#888", 1.0);
-      double next = 0.0;
-      for (const auto& sm : run->people[i]) {
-        if (!sm.active || sm.t_s < next) continue;
-        next = sm.t_s + opt.region_every_s;
-        ellipse(sm.p_M, sm.heading_rad, rules.proximity.personal, "#e80");
+      const double radius = i < run->person_radii.size() ? run->person_radii[i] : 0.25;
+      const int id = i < run->person_ids.size() ? run->person_ids[i] : static_cast<int>(i);
+      if (opt.regions_at_closest_approach) {
+        // The moment this person was closest to the robot: body, heading and regions there.
+        std::size_t best = 0;
+        double best_d = 1e18;
+        for (std::size_t k = 0; k < run->people[i].size() && k < run->robot.size(); ++k) {
+          if (!run->people[i][k].active) continue;
+          const double d = (run->people[i][k].p_M - run->robot[k].p_M).norm();
+          if (d < best_d) {
+            best_d = d;
+            best = k;
+          }
+        }
+        if (best_d > opt.region_range_m) continue;
+        const TrajectorySample& sm = run->people[i][best];
         ellipse(sm.p_M, sm.heading_rad, rules.proximity.social, "#fc8");
+        ellipse(sm.p_M, sm.heading_rad, rules.proximity.personal, "#e80");
+        std::ostringstream t;
+        t.setf(std::ios::fixed);
+        t.precision(1);
+        t << "person " << id << " at t = " << sm.t_s << " s, " << best_d << " m from the robot";
+        disc(sm.p_M, radius, "#e80", t.str());
+        disc(run->robot[best].p_M, rules.robot.radius_m, "#66f", "robot at t = " + t.str().substr(t.str().find("t = ") + 4));
+      } else {
+        double next = 0.0;
+        for (const auto& sm : run->people[i]) {
+          if (!sm.active || sm.t_s < next) continue;
+          next = sm.t_s + opt.region_every_s;
+          ellipse(sm.p_M, sm.heading_rad, rules.proximity.personal, "#e80");
+          ellipse(sm.p_M, sm.heading_rad, rules.proximity.social, "#fc8");
+        }
       }
     }
     std::vector<Vec2> rp;
@@ -87,6 +117,10 @@ std::string renderSvg(const OccupancyGrid& g, const Structure& s, const RuleSet&
     polyline(rp, "#00f", 2.0);
   }
   polyline(path, "#0a0", 1.0);
+  if (run && !run->robot.empty()) {
+    disc(run->robot.front().p_M, rules.robot.radius_m, "#0a0", "start");
+    if (!path.empty()) disc(path.back(), rules.robot.radius_m, "#d00", "goal");
+  }
   o << "</svg>\n";
   return o.str();
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "manava/core/file_io.h"
 #include "manava/navigation/cost_field.h"
 #include "manava/navigation/social_planner.h"
 
@@ -152,6 +153,38 @@ TEST(Planner, SameRequestSameSeedSamePlan) {
     EXPECT_EQ(a.path_M[i], b.path_M[i]);
     EXPECT_EQ(a.path_M[i], c.path_M[i]);
   }
+}
+
+}  // namespace
+}  // namespace manava::navigation
+
+namespace manava::navigation {
+namespace {
+
+TEST(BundledMap, SocialPlanThroughCorridorAndDoorKeepsRightAndClear) {
+  // data/maps/corridor_door_hall: hall (x < 12.9), corridor y 6.8–9.2 (x 12.9–23.1), a 1.0 m
+  // door at x 23.1–23.3, y 7.5–8.5, then a room.
+  const OccupancyGrid g = loadRosMap(dataDir() / "maps" / "corridor_door_hall.yaml");
+  const Structure s = buildStructure(g);
+  SocialPlanner p(g, s, RuleSet{});
+  const PlanResult r = p.plan({.start_M = {2.0, 2.0}, .goal_M = {28.0, 10.0}});
+  ASSERT_EQ(r.status, PlanStatus::kOk);
+  bool through_door = false;
+  int corridor = 0, right_half = 0;
+  for (const Vec2& q : r.path_M) {
+    EXPECT_GE(s.clearance(g, q), RuleSet{}.robot.radius_m - 0.05) << q.transpose();
+    if (q.x() > 23.1 && q.x() < 23.3) through_door = through_door || (q.y() > 7.5 && q.y() < 8.5);
+    if (q.x() > 15.0 && q.x() < 21.0) {
+      ++corridor;
+      right_half += q.y() < 8.0;  // travelling +x, the right half is the lower one (S.1)
+    }
+  }
+  EXPECT_TRUE(through_door);
+  ASSERT_GT(corridor, 50);
+  EXPECT_GE(right_half, 0.9 * corridor);
+  const PlanResult shortest = p.planShortest({.start_M = {2.0, 2.0}, .goal_M = {28.0, 10.0}});
+  ASSERT_EQ(shortest.status, PlanStatus::kOk);
+  EXPECT_LE(r.length_m, 1.15 * shortest.length_m);
 }
 
 }  // namespace
