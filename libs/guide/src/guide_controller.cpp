@@ -223,6 +223,7 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
 
   const BeliefThresholds& th = params_.thresholds;
   const GuideState state = sm_->state();
+  const Vec2 to_robot = robot.p_M - h.p_M;
   TriggerValues tv;
   tv[Trigger::kAlways] = true;
   tv[Trigger::kInKeepBand] = visible && d < th.keep();
@@ -230,8 +231,9 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
   tv[Trigger::kBeliefStop] = visible && (d >= th.wait() || speedScale(d, th) < params_.stop_speed_fraction);
   // Resume: the tightened belief at the resume speed is inside 45 % (the person walks on with the
   // robot), or a standing person is already inside the keep region (it waits for the robot).
-  tv[Trigger::kResumeOk] = visible && (d_resume < th.wait() || (!h.moving(moving) && d < th.keep()));
-  const Vec2 to_robot = robot.p_M - h.p_M;
+  // A standing person already inside the keep region is waiting for the robot.
+  const bool standing_by = !h.moving(moving) && d < th.keep();
+  tv[Trigger::kResumeOk] = visible && (d_resume < th.wait() || standing_by);
   const double closing = to_robot.norm() > 1e-6 ? h.v_M.dot(to_robot.normalized()) : 0.0;
   // Leave-taking: outside the no-deviation region (the passing set and its 55 % region while the
   // person passes the other way, spec §11.9 Case III), walking, not coming back, and moving off
