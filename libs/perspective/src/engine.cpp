@@ -59,14 +59,23 @@ std::vector<EntityId> PerspectiveEngine::objects() const {
 
 namespace {
 
-void buildStencils(const world::Scene& scene, AgentId id, const PerspectiveParams& params, double cell,
+/// The agent's reach stencils, rebuilt only when radius, base yaw, window or grid changed.
+void buildStencils(const world::Scene& scene, AgentId id, const PerspectiveParams& params, const WorkspaceGrid& grid,
                    std::vector<detail::ReachStencil>& out) {
   const world::Agent& a = scene.agent(id);
   const double yaw = detail::baseYaw(a.X_WB);
   const ReachWindow w = detail::windowFor(params, a);
-  out.clear();
-  for (const world::Arm& arm : a.model->semantics.arms)
-    out.push_back(detail::buildStencil(arm.reach_length * params.reach_scale, cell, yaw, w, arm.side != "left"));
+  const auto& arms = a.model->semantics.arms;
+  out.resize(arms.size());
+  for (std::size_t h = 0; h < arms.size(); ++h) {
+    const double radius = arms[h].reach_length * params.reach_scale;
+    const bool right = arms[h].side != "left";
+    detail::ReachStencil& st = out[h];
+    if (!st.entries.empty() && st.radius == radius && st.yaw == yaw && st.cell == grid.cell() && st.back == w.back_rad &&
+        st.front == w.front_rad && st.right == right)
+      continue;
+    st = detail::buildStencil(radius, grid.cell(), yaw, w, right, grid.dims());
+  }
 }
 
 /// Recomputes maps and least efforts of one agent from its per-state results.
@@ -142,49 +151,74 @@ void finishAgent(const world::Scene& scene, const WorkspaceGrid& grid, const Per
   }
 }
 
-/// States sharing a fan with any state in `redo` are recomputed with it, so the fan (and thus the
-/// result) is the one a full computation builds.
-std::vector<int> expandToGroups(const AgentPerspective& ap, const std::vector<int>& redo, const PerspectiveParams& params) {
-  if (redo.empty()) return redo;
-  std::vector<int> out;
-  for (const auto& g : detail::groupByEye(ap.states, ap.see_states, params.eye_share_distance)) {
-    bool any = false;
-    for (int s : g) any = any || std::find(redo.begin(), redo.end(), s) != redo.end();
-    if (any) out.insert(out.end(), g.begin(), g.end());
+}  // namespace
+
+void PerspectiveEngine::recomputeReach(std::size_t i, bool naive) {
+  AgentPerspective& ap = agents_[i];
+  detail::ReachCache& cache = impl_->reach_cache[i];
+  cache.clear();
+  cache.valid = !naive;
+  ap.reach.resize(ap.reach_states.size());
+  const detail::ReachContext ctx{*grid_, scene_, ap.agent, impl_->stencils[i], impl_->entity_cells};
+  for (std::size_t k = 0; k < ap.reach_states.size(); ++k) {
+    const VirtualState& vs = ap.states[static_cast<std::size_t>(ap.reach_states[k])];
+    if (naive)
+      detail::naiveReach(*grid_, scene_, ap.agent, vs, impl_->stencils[i], ap.reach[k]);
+    else
+      detail::computeReach(ctx, vs, k, cache, ap.reach[k]);
   }
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
-}  // namespace
+void PerspectiveEngine::recomputeSee(std::size_t i, bool naive) {
+  AgentPerspective& ap = agents_[i];
+  // Results indexed by state while computing (reusing the previous bitsets), then by position.
+  std::vector<SeeResult> see(ap.states.size());
+  for (std::size_t k = 0; k < ap.see_states.size() && k < ap.see.size(); ++k)
+    see[static_cast<std::size_t>(ap.see_states[k])] = std::move(ap.see[k]);
+  const detail::SeeContext ctx{*grid_, scene_, ap.agent, params_, impl_->entity_cells};
+  detail::SeeFans& fans = impl_->see_fans[i];
+  if (naive) {
+    detail::naiveSeeAll(ctx, ap.states, ap.see_states, see);
+    fans.valid = false;
+  } else {
+    detail::computeSee(ctx, ap.states, ap.see_states, see, impl_->see_scratch, fans);
+  }
+  ap.see.resize(ap.see_states.size());
+  for (std::size_t k = 0; k < ap.see_states.size(); ++k) ap.see[k] = std::move(see[static_cast<std::size_t>(ap.see_states[k])]);
+}
+
+void PerspectiveEngine::recomputeAgent(std::size_t i, std::vector<VirtualState> states, bool naive) {
+  AgentPerspective& ap = agents_[i];
+  ap.states = std::move(states);
+  ap.see_states.clear();
+  ap.reach_states.clear();
+  for (std::size_t s = 0; s < ap.states.size(); ++s)
+    (ap.states[s].spec->ability == Ability::kSee ? ap.see_states : ap.reach_states).push_back(static_cast<int>(s));
+  recomputeSee(i, naive);
+  recomputeReach(i, naive);
+  finishAgent(scene_, *grid_, params_, ap);
+}
 
 void PerspectiveEngine::computeAll(const ComputeRequest& req) {
   Stopwatch total;
   double states_ms = 0;
   impl_->entity_boxes.clear();
-  for (std::size_t e = 0; e < scene_.entities().size(); ++e)
-    impl_->entity_boxes.push_back(scene_.entityAabb(EntityId(static_cast<std::uint32_t>(e))));
+  impl_->entity_cells.resize(scene_.entities().size());
+  for (std::size_t e = 0; e < scene_.entities().size(); ++e) {
+    const EntityId eid(static_cast<std::uint32_t>(e));
+    impl_->entity_boxes.push_back(scene_.entityAabb(eid));
+    impl_->entity_cells[e].build(grid_->cellsOf(eid));
+  }
+  impl_->reach_cache.resize(agents_.size());
+  impl_->see_fans.resize(agents_.size());
+  impl_->swept.resize(agents_.size());
   for (std::size_t i = 0; i < agents_.size(); ++i) {
-    AgentPerspective& ap = agents_[i];
-    const AgentId id = ap.agent;
     Stopwatch st;
-    ap.states = detail::enumerateStates(scene_, id, impl_->collision, params_, hierarchy_, ap.caps);
-    buildStencils(scene_, id, params_, grid_->cell(), impl_->stencils[i]);
+    std::vector<VirtualState> states =
+        detail::enumerateStates(scene_, agents_[i].agent, impl_->collision, params_, hierarchy_, agents_[i].caps, &impl_->swept[i]);
+    buildStencils(scene_, agents_[i].agent, params_, *grid_, impl_->stencils[i]);
     states_ms += st.elapsedMs();
-    ap.see_states.clear();
-    ap.reach_states.clear();
-    for (std::size_t s = 0; s < ap.states.size(); ++s)
-      (ap.states[s].spec->ability == Ability::kSee ? ap.see_states : ap.reach_states).push_back(static_cast<int>(s));
-    // See: results indexed by position in see_states.
-    std::vector<SeeResult> see(ap.states.size());
-    detail::computeSee(*grid_, scene_, id, ap.states, ap.see_states, params_, req.naive, see, impl_->see_scratch);
-    ap.see.clear();
-    for (int s : ap.see_states) ap.see.push_back(std::move(see[static_cast<std::size_t>(s)]));
-    ap.reach.assign(ap.reach_states.size(), {});
-    for (std::size_t k = 0; k < ap.reach_states.size(); ++k)
-      detail::computeReach(*grid_, scene_, id, ap.states[static_cast<std::size_t>(ap.reach_states[k])], impl_->stencils[i],
-                           req.naive, ap.reach[k], impl_->blocker);
-    finishAgent(scene_, *grid_, params_, ap);
+    recomputeAgent(i, std::move(states), req.naive);
   }
   union_cache_.clear();
   timing_.states_ms = states_ms;
@@ -192,127 +226,99 @@ void PerspectiveEngine::computeAll(const ComputeRequest& req) {
   timing_.total_ms = timing_.grid_ms + timing_.maps_ms;
 }
 
+namespace {
+bool sameStates(const std::vector<VirtualState>& a, const std::vector<VirtualState>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t s = 0; s < a.size(); ++s) {
+    if (a[s].spec != b[s].spec || a[s].p_WS_steps != b[s].p_WS_steps || a[s].q != b[s].q) return false;
+    if (!(a[s].X_WE.matrix() == b[s].X_WE.matrix()) || !(a[s].X_WB.matrix() == b[s].X_WB.matrix())) return false;
+  }
+  return true;
+}
+}  // namespace
+
 void PerspectiveEngine::update(const SceneChange& change) {
   Stopwatch total;
   const std::size_t n = grid_->cellCount();
   Bitset touched(n);
-  std::vector<bool> agent_full(agents_.size(), false), agent_head(agents_.size(), false);
+  std::vector<bool> agent_full(agents_.size(), false);
   std::vector<Aabb> moved_boxes;
+  std::vector<EntityId> moved;
   const auto moveEntity = [&](EntityId e) {
+    moved.push_back(e);
     moved_boxes.push_back(impl_->entity_boxes[e.value()]);
     touched |= grid_->updateEntity(scene_, e);
     impl_->collision.updateEntity(scene_, e);
     impl_->entity_boxes[e.value()] = scene_.entityAabb(e);
+    impl_->entity_cells[e.value()].build(grid_->cellsOf(e));
     moved_boxes.push_back(impl_->entity_boxes[e.value()]);
   };
   for (EntityId e : change.moved_entities) moveEntity(e);
+  // A moved agent or a turned head: that agent is recomputed (its own cells, which its rays and
+  // hands skip, moved with it); the others see its cells change like any object's.
   for (AgentId a : change.moved_agents) {
     moveEntity(scene_.agent(a).entity);
     agent_full[a.value()] = true;
   }
   for (AgentId a : change.head_turned) {
     moveEntity(scene_.agent(a).entity);
-    agent_head[a.value()] = true;
+    agent_full[a.value()] = true;
   }
+  std::vector<std::size_t> touched_cells;
+  Aabb tbox;
+  const world::Workspace& ws = grid_->workspace();
+  touched.forEach([&](std::size_t c) {
+    touched_cells.push_back(c);
+    const auto ijk = grid_->coords(c);
+    const Vec3 lo = ws.min + ws.cell * Vec3(ijk[0], ijk[1], ijk[2]);
+    tbox.extend(lo);
+    tbox.extend(lo + Vec3::Constant(ws.cell));
+  });
+  tbox.min -= Vec3::Constant(1e-6);
+  tbox.max += Vec3::Constant(1e-6);
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     AgentPerspective& ap = agents_[i];
     const AgentId id = ap.agent;
-    // A moved entity near the agent can change where its lean/turn sweeps stop: redo the states.
-    Aabb near = scene_.entityAabb(scene_.agent(id).entity);
-    const double margin = 1.5;  // > arm + torso length of every built-in agent
-    near.min -= Vec3::Constant(margin);
-    near.max += Vec3::Constant(margin);
-    bool redo_states = agent_full[i] || agent_head[i];
+    // The collision-limited sweeps only change when a moved entity enters or leaves the volume the
+    // upper torso swept through (old or new bounds overlapping it).
+    bool redo_states = agent_full[i];
+    Aabb swept = impl_->swept[i];
+    swept.min -= Vec3::Constant(1e-3);
+    swept.max += Vec3::Constant(1e-3);
     for (const Aabb& b : moved_boxes)
-      if (!b.empty() && b.overlaps(near)) redo_states = true;
+      if (!b.empty() && b.overlaps(swept)) redo_states = true;
     if (redo_states) {
-      std::vector<VirtualState> fresh = detail::enumerateStates(scene_, id, impl_->collision, params_, hierarchy_, ap.caps);
-      if (agent_full[i]) buildStencils(scene_, id, params_, grid_->cell(), impl_->stencils[i]);
-      // States whose pose changed, or a different state list, force a recompute of that state.
-      const bool same_list = fresh.size() == ap.states.size() &&
-                             std::equal(fresh.begin(), fresh.end(), ap.states.begin(), [](const auto& a, const auto& b) { return a.spec == b.spec; });
-      if (!same_list) {
-        // Rare (a state became feasible or infeasible): recompute this agent fully.
-        ap.states = std::move(fresh);
-        ap.see_states.clear();
-        ap.reach_states.clear();
-        for (std::size_t s = 0; s < ap.states.size(); ++s)
-          (ap.states[s].spec->ability == Ability::kSee ? ap.see_states : ap.reach_states).push_back(static_cast<int>(s));
-        std::vector<SeeResult> see(ap.states.size());
-        detail::computeSee(*grid_, scene_, id, ap.states, ap.see_states, params_, false, see, impl_->see_scratch);
-        ap.see.clear();
-        for (int s : ap.see_states) ap.see.push_back(std::move(see[static_cast<std::size_t>(s)]));
-        ap.reach.assign(ap.reach_states.size(), {});
-        for (std::size_t k = 0; k < ap.reach_states.size(); ++k)
-          detail::computeReach(*grid_, scene_, id, ap.states[static_cast<std::size_t>(ap.reach_states[k])], impl_->stencils[i], false,
-                               ap.reach[k], impl_->blocker);
-        finishAgent(scene_, *grid_, params_, ap);
+      std::vector<VirtualState> fresh =
+          detail::enumerateStates(scene_, id, impl_->collision, params_, hierarchy_, ap.caps, &impl_->swept[i]);
+      if (agent_full[i]) buildStencils(scene_, id, params_, *grid_, impl_->stencils[i]);
+      if (agent_full[i] || !sameStates(fresh, ap.states)) {
+        recomputeAgent(i, std::move(fresh), false);
         continue;
       }
-      std::vector<int> see_redo;
-      for (std::size_t k = 0; k < ap.see_states.size(); ++k) {
-        const std::size_t s = static_cast<std::size_t>(ap.see_states[k]);
-        const bool pose_changed = !fresh[s].X_WE.isApprox(ap.states[s].X_WE, 1e-12) ||
-                                  (fresh[s].X_WE.translation() - ap.states[s].X_WE.translation()).norm() > 1e-12;
-        const bool crossed = touched.any() && (touched.countAnd(ap.see[k].visible) > 0 || touched.countAnd(ap.see[k].occluded) > 0);
-        // The agent's own cells moved: its rays skip them unmarked, so every fan of its own may change.
-        if (pose_changed || crossed || agent_head[i] || agent_full[i]) see_redo.push_back(ap.see_states[k]);
-      }
-      std::vector<int> reach_redo;
-      for (std::size_t k = 0; k < ap.reach_states.size(); ++k) {
-        const std::size_t s = static_cast<std::size_t>(ap.reach_states[k]);
-        bool changed = fresh[s].p_WS_steps.size() != ap.states[s].p_WS_steps.size();
-        for (std::size_t t = 0; !changed && t < fresh[s].p_WS_steps.size(); ++t)
-          for (std::size_t h = 0; h < fresh[s].p_WS_steps[t].size(); ++h)
-            if ((fresh[s].p_WS_steps[t][h] - ap.states[s].p_WS_steps[t][h]).norm() > 1e-12) changed = true;
-        if (changed || agent_full[i]) reach_redo.push_back(static_cast<int>(k));
-      }
-      ap.states = std::move(fresh);
-      see_redo = expandToGroups(ap, see_redo, params_);
-      if (!see_redo.empty()) {
-        std::vector<SeeResult> see(ap.states.size());
-        detail::computeSee(*grid_, scene_, id, ap.states, see_redo, params_, false, see, impl_->see_scratch);
-        for (int s : see_redo) {
-          const auto k = static_cast<std::size_t>(std::find(ap.see_states.begin(), ap.see_states.end(), s) - ap.see_states.begin());
-          ap.see[k] = std::move(see[static_cast<std::size_t>(s)]);
-        }
-      }
-      // Reach states touched by the change in the grid are recomputed below with the others.
-      for (std::size_t k = 0; k < ap.reach_states.size(); ++k) {
-        bool redo = std::find(reach_redo.begin(), reach_redo.end(), static_cast<int>(k)) != reach_redo.end();
-        if (!redo && touched.any()) {
-          // Cells the hand can possibly cover: reachable ∪ obstructed.
-          for (std::size_t h = 0; h < ap.reach[k].reachable.size() && !redo; ++h)
-            redo = touched.countAnd(ap.reach[k].reachable[h]) > 0 || touched.countAnd(ap.reach[k].obstructed[h]) > 0;
-        }
-        if (redo)
-          detail::computeReach(*grid_, scene_, id, ap.states[static_cast<std::size_t>(ap.reach_states[k])], impl_->stencils[i], false,
-                               ap.reach[k], impl_->blocker);
-      }
-      finishAgent(scene_, *grid_, params_, ap);
-      continue;
     }
-    // States unchanged: only results crossed by changed cells.
-    if (!touched.any()) continue;
-    std::vector<int> see_redo;
-    for (std::size_t k = 0; k < ap.see_states.size(); ++k)
-      if (touched.countAnd(ap.see[k].visible) > 0 || touched.countAnd(ap.see[k].occluded) > 0) see_redo.push_back(ap.see_states[k]);
-    see_redo = expandToGroups(ap, see_redo, params_);
-    if (!see_redo.empty()) {
-      std::vector<SeeResult> see(ap.states.size());
-      detail::computeSee(*grid_, scene_, id, ap.states, see_redo, params_, false, see, impl_->see_scratch);
-      for (int s : see_redo) {
-        const auto k = static_cast<std::size_t>(std::find(ap.see_states.begin(), ap.see_states.end(), s) - ap.see_states.begin());
-        ap.see[k] = std::move(see[static_cast<std::size_t>(s)]);
-      }
+    if (touched_cells.empty()) continue;
+    // See: only rays crossing the changed cells.
+    detail::SeeFans& fans = impl_->see_fans[i];
+    // Cells the agent shares with a moved entity change whether its own rays skip them: recompute.
+    const bool self_touched = impl_->entity_cells[scene_.agent(id).entity.value()].intersects(touched);
+    bool see_ok = fans.valid && !self_touched;
+    if (see_ok) {
+      std::vector<SeeResult*> result_of(ap.states.size(), nullptr);
+      for (std::size_t k = 0; k < ap.see_states.size(); ++k) result_of[static_cast<std::size_t>(ap.see_states[k])] = &ap.see[k];
+      std::vector<int> changed;
+      const detail::SeeContext ctx{*grid_, scene_, id, params_, impl_->entity_cells};
+      see_ok = detail::updateSee(ctx, tbox, fans, impl_->see_scratch, result_of, changed);
+      // The moved entities' own cells changed: their visible cell counts in every state.
+      for (SeeResult& r : ap.see)
+        for (EntityId e : moved) r.objects[e.value()].visible_cells = static_cast<int>(impl_->entity_cells[e.value()].countAnd(r.visible));
     }
-    for (std::size_t k = 0; k < ap.reach_states.size(); ++k) {
-      bool redo = false;
-      for (std::size_t h = 0; h < ap.reach[k].reachable.size() && !redo; ++h)
-        redo = touched.countAnd(ap.reach[k].reachable[h]) > 0 || touched.countAnd(ap.reach[k].obstructed[h]) > 0;
-      if (redo)
-        detail::computeReach(*grid_, scene_, id, ap.states[static_cast<std::size_t>(ap.reach_states[k])], impl_->stencils[i], false,
-                             ap.reach[k], impl_->blocker);
+    if (!see_ok) recomputeSee(i, false);
+    // Reach: only stencil cells whose line crosses the changed cells.
+    if (impl_->reach_cache[i].valid) {
+      const detail::ReachContext ctx{*grid_, scene_, id, impl_->stencils[i], impl_->entity_cells};
+      detail::updateReach(ctx, touched_cells, impl_->reach_cache[i], ap.reach);
+    } else {
+      recomputeReach(i, false);
     }
     finishAgent(scene_, *grid_, params_, ap);
   }

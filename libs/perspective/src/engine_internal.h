@@ -1,6 +1,8 @@
 // Private pieces of the perspective engine shared by its .cpp files.
 #pragma once
 
+#include <array>
+#include <unordered_map>
 #include <vector>
 
 #include "manava/perspective/perspective_engine.h"
@@ -20,9 +22,13 @@ struct StencilEntry {
 struct ReachStencil {
   double radius = 0;
   double yaw = 0;  ///< base yaw it was built for
+  double cell = 0, back = 0, front = 0;  ///< grid cell and window it was built for
+  bool right = true;
   int half = 0;    ///< offsets lie in [-half, half]^3
   std::vector<StencilEntry> entries;
   std::vector<int> lut;  ///< (dx+half) + side*((dy+half) + side*(dz+half)) -> entry or -1
+  std::vector<std::ptrdiff_t> lin;  ///< per entry: dx + nx*(dy + ny*dz) on the grid it was built for
+  std::vector<int> child_start, children;  ///< CSR of the ray tree: children of entry i
   int lookup(int dx, int dy, int dz) const {
     const int side = 2 * half + 1;
     if (std::abs(dx) > half || std::abs(dy) > half || std::abs(dz) > half) return -1;
@@ -30,34 +36,172 @@ struct ReachStencil {
   }
 };
 
-ReachStencil buildStencil(double radius, double cell, double base_yaw, const ReachWindow& w, bool right);
+ReachStencil buildStencil(double radius, double cell, double base_yaw, const ReachWindow& w, bool right,
+                          const std::array<int, 3>& dims);
+
+/// Nonzero words of a cell set (an entity's cells are a few hundred words of a 180 000-cell grid):
+/// intersection counts against full-grid bitsets without touching the empty words.
+struct SparseCells {
+  std::vector<std::uint32_t> word;
+  std::vector<Bitset::Word> mask;
+  void build(const Bitset& b);
+  std::size_t countAnd(const Bitset& o) const {
+    std::size_t n = 0;
+    const auto& w = o.words();
+    for (std::size_t k = 0; k < word.size(); ++k) n += static_cast<std::size_t>(std::popcount(mask[k] & w[word[k]]));
+    return n;
+  }
+  bool intersects(const Bitset& o) const {
+    const auto& w = o.words();
+    for (std::size_t k = 0; k < word.size(); ++k)
+      if (mask[k] & w[word[k]]) return true;
+    return false;
+  }
+};
+
+/// One stencil walk: what one hand reaches from one shoulder cell. Reach states are unions of
+/// walks (one per distinct shoulder cell of their sweep); walks are shared between states.
+/// Bits are stored for the words the stencil cube covers only.
+struct ReachWalk {
+  int hand = 0;
+  std::array<int, 3> o{};      ///< shoulder cell
+  std::size_t lo = 0;          ///< first word of the window
+  std::vector<Bitset::Word> reach, obst;
+  bool testReach(std::size_t c) const { return bitIn(reach, c); }
+  bool testObst(std::size_t c) const { return bitIn(obst, c); }
+  bool bitIn(const std::vector<Bitset::Word>& w, std::size_t c) const {
+    const std::size_t k = (c >> 6);
+    if (k < lo || k >= lo + w.size()) return false;
+    return (w[k - lo] >> (c & 63)) & 1u;
+  }
+};
+
+/// The walks of one agent and which walks every reach state unites.
+struct ReachCache {
+  std::vector<ReachWalk> walks;  ///< pool: the first `used` are live
+  std::size_t used = 0;
+  std::unordered_map<std::uint64_t, int> by_key;  ///< (hand, shoulder cell) -> walk
+  std::vector<std::vector<std::vector<int>>> state_walks;  ///< [reach state][hand] -> walks
+  std::vector<std::int32_t> own, blk;  ///< walk scratch
+  bool valid = false;                  ///< walks match the results (false after the naive reference)
+  void clear() {
+    used = 0;
+    by_key.clear();
+    state_walks.clear();
+  }
+};
+
+/// What the reach computation reads besides the state.
+struct ReachContext {
+  const WorkspaceGrid& grid;
+  const world::Scene& scene;
+  AgentId agent;
+  const std::vector<ReachStencil>& stencils;
+  const std::vector<SparseCells>& entity_cells;
+};
 ReachWindow windowFor(const PerspectiveParams& p, const world::Agent& a);
 double baseYaw(const Pose& X_WB);
 
-/// Builds the feasible virtual states of one agent (collision-limited sweeps).
+/// Builds the feasible virtual states of one agent (collision-limited sweeps). `swept` receives the
+/// bounds of the upper-torso geometry over every configuration the sweeps tested: an entity that
+/// stays outside it cannot change the states.
 std::vector<VirtualState> enumerateStates(const world::Scene& scene, AgentId agent,
                                           const world::CollisionWorld& collision, const PerspectiveParams& params,
-                                          const EffortHierarchy& hierarchy, const EffortCapLevels& caps);
+                                          const EffortHierarchy& hierarchy, const EffortCapLevels& caps,
+                                          Aabb* swept = nullptr);
 
 /// Scratch buffers for the visibility fans (reused between calls: no allocation when warm).
 struct SeeScratch {
-  std::vector<int> through, hit, nrays;
+  std::vector<int> through, hit;
   std::vector<float> occl;
 };
 
-/// Computes the see-results of the given states of one agent (same eye point shares one fan).
-void computeSee(const WorkspaceGrid& grid, const world::Scene& scene, AgentId agent,
-                const std::vector<VirtualState>& states, const std::vector<int>& which,
-                const PerspectiveParams& params, bool naive, std::vector<SeeResult>& out, SeeScratch& scratch);
+/// The first entities a ray meets (nearest first, at most 8) with the ray parameter of each.
+struct RayRecord {
+  std::int32_t owner[8];
+  float t[8];
+  int n = 0;
+  void add(std::int32_t o, float tt) {
+    for (int k = 0; k < n; ++k)
+      if (owner[k] == o) return;
+    if (n < 8) {
+      owner[n] = o;
+      t[n] = tt;
+      ++n;
+    }
+  }
+  bool operator==(const RayRecord& r) const {
+    if (n != r.n) return false;
+    for (int k = 0; k < n; ++k)
+      if (owner[k] != r.owner[k] || t[k] != r.t[k]) return false;
+    return true;
+  }
+};
+
+/// One ray fan: the see-states sharing an eye point, every ray with the states whose field of
+/// view holds it, how far it sees (DDA steps up to and including its first hit) and what it
+/// meets; per state and cell the number of its rays that see the cell (saturating at 255). With
+/// these an object move re-marches only the rays crossing the changed cells.
+struct SeeFan {
+  std::vector<int> members;  ///< state indices
+  Vec3 eye = Vec3::Zero();
+  std::vector<Vec3> dir;
+  std::vector<std::uint64_t> mask;
+  std::vector<std::uint32_t> vis_steps;
+  std::vector<RayRecord> rec;
+  std::vector<std::vector<std::uint8_t>> count;  ///< [member][cell]
+};
+struct SeeFans {
+  std::vector<SeeFan> fans;
+  bool valid = false;
+};
+
+/// What the see computation reads besides the states.
+struct SeeContext {
+  const WorkspaceGrid& grid;
+  const world::Scene& scene;
+  AgentId agent;
+  const PerspectiveParams& params;
+  const std::vector<SparseCells>& entity_cells;
+};
+
+/// Computes the see-results of the states `which` (same eye point shares one fan) and records the
+/// fans; out is indexed by state.
+void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, const std::vector<int>& which,
+                std::vector<SeeResult>& out, SeeScratch& scratch, SeeFans& fans);
+/// Reference: one ray per cell per state, no reuse.
+void naiveSeeAll(const SeeContext& ctx, const std::vector<VirtualState>& states, const std::vector<int>& which,
+                 std::vector<SeeResult>& out);
+/// After cells inside `box` changed owner: re-marches the rays of every fan that cross the box and
+/// updates the results (result_of[state], null for none) of the states they belong to. Returns
+/// false when a fan cannot be updated in place (a saturated count): the caller recomputes the
+/// agent's see. `changed` receives the state indices whose results changed.
+bool updateSee(const SeeContext& ctx, const Aabb& box, SeeFans& fans, SeeScratch& scratch,
+               const std::vector<SeeResult*>& result_of, std::vector<int>& changed);
+/// Recomputes the per-object results of one state of a fan from its ray records.
+void finishSeeMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, SeeResult& r, SeeScratch& scratch);
 
 /// Groups see-states sharing an eye point (greedy, in order): the fan-sharing rule of computeSee.
 std::vector<std::vector<int>> groupByEye(const std::vector<VirtualState>& states, const std::vector<int>& which,
                                          double share_distance);
 
-/// Computes one reach-state for every arm.
-void computeReach(const WorkspaceGrid& grid, const world::Scene& scene, AgentId agent, const VirtualState& s,
-                  const std::vector<ReachStencil>& stencils, bool naive, ReachResult& out,
-                  std::vector<std::int32_t>& blocker_scratch);
+/// Computes one reach-state for every arm (the reference: one segment per cell, no reuse).
+void naiveReach(const WorkspaceGrid& grid, const world::Scene& scene, AgentId agent, const VirtualState& s,
+                const std::vector<ReachStencil>& stencils, ReachResult& out);
+/// Computes reach-state k for every arm through the agent's walk cache (walks shared between states).
+void computeReach(const ReachContext& ctx, const VirtualState& s, std::size_t k, ReachCache& cache, ReachResult& out);
+/// (Re)walks one walk from its shoulder cell on the current grid.
+void rewalk(const ReachContext& ctx, ReachWalk& w, ReachCache& cache);
+/// After the cells `touched` changed owner: re-classifies the stencil cells whose line crosses
+/// them in every walk, then the changed cells and every object of each reach result.
+void updateReach(const ReachContext& ctx, const std::vector<std::size_t>& touched, ReachCache& cache,
+                 std::vector<ReachResult>& results);
+/// Per-object status and obstructors of hand h of a reach result from its bitsets and walks.
+void finishReachHand(const ReachContext& ctx, const ReachCache& cache, const std::vector<int>& walks, std::size_t h,
+                     ReachResult& out);
+/// Builds a reach result from its walks (bitsets, per-object status, obstructors).
+void composeReach(const ReachContext& ctx, const ReachCache& cache, const std::vector<std::vector<int>>& walks,
+                  ReachResult& out);
 
 /// Whether a straight segment from p to the centre of cell `target` is free of occupied cells
 /// other than those of `self` and `target_owner`.
@@ -72,8 +216,11 @@ struct PerspectiveEngine::Impl {
   explicit Impl(const world::Scene& s) : collision(s) {}
   world::CollisionWorld collision;
   std::vector<std::vector<detail::ReachStencil>> stencils;  ///< [agent][arm]
+  std::vector<detail::ReachCache> reach_cache;              ///< [agent]
+  std::vector<detail::SparseCells> entity_cells;            ///< [entity]: grid.cellsOf
+  std::vector<detail::SeeFans> see_fans;                    ///< [agent]
+  std::vector<Aabb> swept;  ///< [agent]: upper-torso bounds over the state sweeps
   detail::SeeScratch see_scratch;
-  std::vector<std::int32_t> blocker;
   std::vector<Aabb> entity_boxes;  ///< at the last computation, for change tests
 };
 }  // namespace manava::perspective

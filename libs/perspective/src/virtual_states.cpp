@@ -5,6 +5,7 @@
 
 #include "engine_internal.h"
 #include "manava/world/kinematics.h"
+#include "manava/world/shape.h"
 
 namespace manava::perspective::detail {
 
@@ -18,9 +19,18 @@ struct Sweeper {
   const world::CollisionWorld& collision;
   world::CollisionRequest req;
   std::vector<Pose> X_WL;
+  Aabb* swept = nullptr;
 
+  /// Grows the swept box by the upper-torso geometry at X_WL.
+  void grow() {
+    if (!swept) return;
+    for (int l : model.semantics.upper_torso_links)
+      for (const world::LinkGeometry& g : model.kinematics.links[static_cast<std::size_t>(l)].geometry)
+        swept->extend(world::shapeAabb(g.shape, X_WL[static_cast<std::size_t>(l)] * g.X_LG));
+  }
   bool collides(const Eigen::VectorXd& q) {
     world::forwardKinematics(model.kinematics, agent.X_WB, q, X_WL);
+    grow();
     return collision.agentCollides(scene, id, X_WL, model.semantics.upper_torso_links, req);
   }
   int qi(int joint) const { return joint < 0 ? -1 : model.kinematics.joints[static_cast<std::size_t>(joint)].q_index; }
@@ -38,11 +48,12 @@ std::vector<Vec3> shoulders(const world::AgentModel& m, const std::vector<Pose>&
 
 std::vector<VirtualState> enumerateStates(const world::Scene& scene, AgentId id, const world::CollisionWorld& collision,
                                           const PerspectiveParams& params, const EffortHierarchy& hierarchy,
-                                          const EffortCapLevels& caps) {
+                                          const EffortCapLevels& caps, Aabb* swept) {
   const world::Agent& agent = scene.agent(id);
   const world::AgentModel& model = *agent.model;
   const world::AgentSemantics& sem = model.semantics;
-  Sweeper sw{scene, id, agent, model, collision, {}, {}};
+  Sweeper sw{scene, id, agent, model, collision, {}, {}, swept};
+  if (swept) *swept = Aabb{};
   std::vector<VirtualState> out;
 
   // Posture bases: current and (if it can stand and is not standing) standing.
@@ -54,6 +65,7 @@ std::vector<VirtualState> enumerateStates(const world::Scene& scene, AgentId id,
   }
   // Contacts the upper torso already has (a backrest) do not stop a lean or turn; only new ones do.
   world::forwardKinematics(model.kinematics, agent.X_WB, q_cur, sw.X_WL);
+  sw.grow();
   const std::vector<EntityId> current_contacts =
       collision.agentContacts(scene, id, sw.X_WL, sem.upper_torso_links, world::CollisionRequest{{}, true});
   sw.req.ignore = current_contacts;

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "engine_internal.h"
+#include "manava/world/shape.h"
 
 namespace manava::perspective::detail {
 
@@ -14,7 +15,6 @@ namespace {
 
 constexpr float kInfF = std::numeric_limits<float>::infinity();
 
-inline void setBit(std::vector<Bitset::Word>& w, std::size_t i) { w[i >> 6] |= Bitset::Word{1} << (i & 63); }
 
 /// az, el of a direction expressed in a frame whose +x looks forward, z up.
 inline void azEl(const Vec3& d, double& az, double& el) {
@@ -22,27 +22,12 @@ inline void azEl(const Vec3& d, double& az, double& el) {
   el = std::atan2(d.z(), std::hypot(d.x(), d.y()));
 }
 
-struct RayOwners {
-  std::int32_t owner[8];
-  float t[8];
-  int n = 0;
-  void add(std::int32_t o, float tt) {
-    for (int k = 0; k < n; ++k)
-      if (owner[k] == o) return;
-    if (n < 8) {
-      owner[n] = o;
-      t[n] = tt;
-      ++n;
-    }
-  }
-};
-
-void finishObjects(const WorkspaceGrid& grid, std::size_t ne, const int* through, const int* hit, int nrays,
+void finishObjects(const std::vector<SparseCells>& cells, std::size_t ne, const int* through, const int* hit, int nrays,
                    const float* occl, SeeResult& r) {
   r.objects.assign(ne, ObjectSee{});
   for (std::size_t e = 0; e < ne; ++e) {
     ObjectSee& o = r.objects[e];
-    o.visible_cells = static_cast<int>(grid.cellsOf(EntityId(static_cast<std::uint32_t>(e))).countAnd(r.visible));
+    o.visible_cells = static_cast<int>(cells[e].countAnd(r.visible));
     o.status = hit[e] > 0 ? SeeStatus::kVisible : through[e] > 0 ? SeeStatus::kOccluded : SeeStatus::kInvisible;
     o.score = through[e] > 0 ? double(hit[e]) / through[e] : 0.0;
     o.fov_fraction = nrays > 0 ? double(hit[e]) / nrays : 0.0;
@@ -57,7 +42,7 @@ void finishObjects(const WorkspaceGrid& grid, std::size_t ne, const int* through
 
 /// Reference: one ray per cell per state, no reuse (the benchmark's baseline).
 void naiveSee(const WorkspaceGrid& grid, const world::Scene& scene, AgentId agent, const VirtualState& s,
-              const PerspectiveParams& params, SeeResult& r) {
+              const PerspectiveParams& params, const std::vector<SparseCells>& sparse, SeeResult& r) {
   const std::int32_t self = static_cast<std::int32_t>(scene.agent(agent).entity.value());
   const auto& sem = scene.agent(agent).model->semantics;
   const Vec3 eye = s.X_WE.translation();
@@ -95,7 +80,7 @@ void naiveSee(const WorkspaceGrid& grid, const world::Scene& scene, AgentId agen
     hit[e] = static_cast<int>(cells.countAnd(r.visible));
     through[e] = hit[e] + static_cast<int>(cells.countAnd(r.occluded));
   }
-  finishObjects(grid, ne, through.data(), hit.data(), 0, nullptr, r);
+  finishObjects(sparse, ne, through.data(), hit.data(), 0, nullptr, r);
 }
 
 }  // namespace
@@ -118,22 +103,94 @@ std::vector<std::vector<int>> groupByEye(const std::vector<VirtualState>& states
   return groups;
 }
 
-void computeSee(const WorkspaceGrid& grid, const world::Scene& scene, AgentId agent,
-                const std::vector<VirtualState>& states, const std::vector<int>& which,
-                const PerspectiveParams& params, bool naive, std::vector<SeeResult>& out, SeeScratch& sc) {
-  const std::size_t n = grid.cellCount(), ne = scene.entities().size();
-  if (naive) {
-    for (int w : which) naiveSee(grid, scene, agent, states[static_cast<std::size_t>(w)], params, out[static_cast<std::size_t>(w)]);
-    return;
-  }
-  const std::int32_t self = static_cast<std::int32_t>(scene.agent(agent).entity.value());
-  const auto& sem = scene.agent(agent).model->semantics;
-  const double half_h = 0.5 * sem.fov_h, half_v = 0.5 * sem.fov_v;
-  const double step = params.ray_angle_step > 0 ? params.ray_angle_step : grid.cell() / params.ray_reference_distance;
-  const auto& owners = grid.owners();
+namespace {
 
-  for (const std::vector<int>& members : groupByEye(states, which, params.eye_share_distance)) {
+
+/// Whether direction d (member frame, +x forward) lies in the field of view |az| <= half_h,
+/// |el| <= half_v. Tangent comparisons decide away from the border; within a relative 1e-9 of it
+/// the atan2 form decides, so the answer is exactly that of the angle test.
+inline bool inFov(const Vec3& d, double half_h, double half_v, double tan_h, double tan_v) {
+  if (d.x() <= 0) return false;
+  const double ay = std::abs(d.y()), lim_h = d.x() * tan_h;
+  if (ay > lim_h * (1 + 1e-9)) return false;
+  if (ay >= lim_h * (1 - 1e-9) && std::abs(std::atan2(d.y(), d.x())) > half_h) return false;
+  const double az = std::abs(d.z()), hxy = std::sqrt(d.x() * d.x() + d.y() * d.y()), lim_v = hxy * tan_v;
+  if (az > lim_v * (1 + 1e-9)) return false;
+  if (az >= lim_v * (1 - 1e-9) && std::abs(std::atan2(d.z(), std::hypot(d.x(), d.y()))) > half_v) return false;
+  return true;
+}
+
+/// Segment [p, p + d * t_max] against a box (slab test, inclusive).
+inline bool segmentHitsBox(const Vec3& p, const Vec3& d, double t_max, const Aabb& b) {
+  double t0 = 0, t1 = t_max;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-15) {
+      if (p[a] < b.min[a] || p[a] > b.max[a]) return false;
+      continue;
+    }
+    double ta = (b.min[a] - p[a]) / d[a], tb = (b.max[a] - p[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void finishSeeMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, SeeResult& r, SeeScratch& sc) {
+  const std::size_t ne = ctx.scene.entities().size();
+  sc.through.assign(ne, 0);
+  sc.hit.assign(ne, 0);
+  sc.occl.assign(ne * ne, kInfF);
+  int nrays = 0;
+  const std::uint64_t bit = std::uint64_t{1} << k;
+  for (std::size_t ri = 0; ri < fan.mask.size(); ++ri) {
+    if (!(fan.mask[ri] & bit)) continue;
+    ++nrays;
+    const RayRecord& ro = fan.rec[ri];
+    for (int a = 0; a < ro.n; ++a) {
+      const auto e = static_cast<std::size_t>(ro.owner[a]);
+      ++sc.through[e];
+      if (a == 0) ++sc.hit[e];
+      for (int b = 0; b < a; ++b) {
+        float& slot = sc.occl[e * ne + static_cast<std::size_t>(ro.owner[b])];
+        slot = std::min(slot, ro.t[b]);
+      }
+    }
+  }
+  finishObjects(ctx.entity_cells, ne, sc.through.data(), sc.hit.data(), nrays, sc.occl.data(), r);
+}
+
+void naiveSeeAll(const SeeContext& ctx, const std::vector<VirtualState>& states, const std::vector<int>& which,
+                 std::vector<SeeResult>& out) {
+  for (int w : which)
+    naiveSee(ctx.grid, ctx.scene, ctx.agent, states[static_cast<std::size_t>(w)], ctx.params, ctx.entity_cells,
+             out[static_cast<std::size_t>(w)]);
+}
+
+void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, const std::vector<int>& which,
+                std::vector<SeeResult>& out, SeeScratch& sc, SeeFans& fans_out) {
+  const WorkspaceGrid& grid = ctx.grid;
+  const PerspectiveParams& params = ctx.params;
+  const std::size_t n = grid.cellCount();
+  const std::int32_t self = static_cast<std::int32_t>(ctx.scene.agent(ctx.agent).entity.value());
+  const auto& sem = ctx.scene.agent(ctx.agent).model->semantics;
+  const double half_h = 0.5 * sem.fov_h, half_v = 0.5 * sem.fov_v;
+  const double tan_h = half_h < 0.5 * kPi ? std::tan(half_h) : 1e300, tan_v = half_v < 0.5 * kPi ? std::tan(half_v) : 1e300;
+  const double step = params.ray_angle_step > 0 ? params.ray_angle_step : grid.cell() / params.ray_reference_distance;
+  const std::int32_t* owners = grid.owners().data();
+
+  const auto groups = groupByEye(states, which, params.eye_share_distance);
+  fans_out.fans.resize(groups.size());
+  fans_out.valid = true;
+  for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+    const std::vector<int>& members = groups[gi];
+    SeeFan& fan = fans_out.fans[gi];
+    fan.members = members;
     const Vec3 eye = states[static_cast<std::size_t>(members[0])].X_WE.translation();
+    fan.eye = eye;
     const std::size_t m = members.size();
     const Mat3 R_WG = states[static_cast<std::size_t>(members[0])].X_WE.linear();
     std::vector<Mat3> R_MW(m);
@@ -160,70 +217,192 @@ void computeSee(const WorkspaceGrid& grid, const world::Scene& scene, AgentId ag
     el_lo = std::max(-0.5 * kPi, el_lo - step);
     el_hi = std::min(0.5 * kPi, el_hi + step);
 
-    std::vector<std::vector<Bitset::Word>*> vis(m), occ(m);
-    sc.through.assign(m * ne, 0);
-    sc.hit.assign(m * ne, 0);
-    sc.nrays.assign(m, 0);
-    sc.occl.assign(m * ne * ne, kInfF);
+    Bitset::Word* vis[64];
+    Bitset::Word* occ[64];
+    std::uint8_t* cnt[64];
+    fan.count.resize(m);
     for (std::size_t k = 0; k < m; ++k) {
       SeeResult& r = out[static_cast<std::size_t>(members[k])];
-      r.visible = Bitset(n);
-      r.occluded = Bitset(n);
-      vis[k] = &r.visible.words();
-      occ[k] = &r.occluded.words();
+      if (r.visible.size() != n) r.visible = Bitset(n); else r.visible.clear();
+      if (r.occluded.size() != n) r.occluded = Bitset(n); else r.occluded.clear();
+      vis[k] = r.visible.words().data();
+      occ[k] = r.occluded.words().data();
+      fan.count[k].assign(n, 0);
+      cnt[k] = fan.count[k].data();
     }
     const int n_el = static_cast<int>(std::floor((el_hi - el_lo) / step)) + 1;
     const int n_az = static_cast<int>(std::floor((az_hi - az_lo) / step)) + 1;
+    std::vector<double> caz(static_cast<std::size_t>(n_az)), saz(static_cast<std::size_t>(n_az));
+    for (int ia = 0; ia < n_az; ++ia) {
+      const double az = az_lo + ia * step;
+      caz[static_cast<std::size_t>(ia)] = std::cos(az);
+      saz[static_cast<std::size_t>(ia)] = std::sin(az);
+    }
+    fan.dir.clear();
+    fan.mask.clear();
+    fan.vis_steps.clear();
+    fan.rec.clear();
     for (int ie = 0; ie < n_el; ++ie) {
       const double el = el_lo + ie * step;
       const double ce = std::cos(el), se = std::sin(el);
       for (int ia = 0; ia < n_az; ++ia) {
-        const double az = az_lo + ia * step;
-        const Vec3 d_W = R_WG * Vec3(ce * std::cos(az), ce * std::sin(az), se);
+        const Vec3 d_W = R_WG * Vec3(ce * caz[static_cast<std::size_t>(ia)], ce * saz[static_cast<std::size_t>(ia)], se);
         std::uint64_t mask = 0;
-        for (std::size_t k = 0; k < m; ++k) {
-          const Vec3 d = R_MW[k] * d_W;
-          if (d.x() <= 0) continue;
-          if (std::abs(std::atan2(d.y(), d.x())) <= half_h && std::abs(std::atan2(d.z(), std::hypot(d.x(), d.y()))) <= half_v)
-            mask |= std::uint64_t{1} << k;
-        }
+        for (std::size_t k = 0; k < m; ++k)
+          if (inFov(R_MW[k] * d_W, half_h, half_v, tan_h, tan_v)) mask |= std::uint64_t{1} << k;
         if (!mask) continue;
-        RayOwners ro;
+        RayRecord ro;
         bool hit_yet = false;
-        marchSegment(grid, eye, d_W, params.max_view_distance, [&](std::size_t idx, double t) {
-          const std::int32_t o = owners[idx];
-          if (o == self) return true;
-          auto& target = hit_yet ? occ : vis;
-          for (std::uint64_t mm = mask; mm; mm &= mm - 1) setBit(*target[static_cast<std::size_t>(std::countr_zero(mm))], idx);
-          if (o != WorkspaceGrid::kFree) {
-            hit_yet = true;
-            ro.add(o, static_cast<float>(t));
+        std::uint32_t steps = 0, vis_steps = 0;
+        DdaCursor cur;
+        if (cur.start(grid, eye, d_W, params.max_view_distance)) {
+          bool more = true;
+          // Up to and including the first hit: seen.
+          if (m == 1) {
+            Bitset::Word* v = vis[0];
+            std::uint8_t* cn = cnt[0];
+            do {
+              ++steps;
+              const std::size_t idx = cur.idx();
+              const std::int32_t o = owners[idx];
+              if (o == self) continue;
+              v[idx >> 6] |= Bitset::Word{1} << (idx & 63);
+              cn[idx] = static_cast<std::uint8_t>(cn[idx] + (cn[idx] != 255));
+              if (o != WorkspaceGrid::kFree) {
+                vis_steps = steps;
+                hit_yet = true;
+                ro.add(o, static_cast<float>(cur.t()));
+                more = cur.next();
+                break;
+              }
+            } while ((more = cur.next()));
+          } else {
+            do {
+              ++steps;
+              const std::size_t idx = cur.idx();
+              const std::int32_t o = owners[idx];
+              if (o == self) continue;
+              const Bitset::Word b = Bitset::Word{1} << (idx & 63);
+              for (std::uint64_t mm = mask; mm; mm &= mm - 1) {
+                const int k = std::countr_zero(mm);
+                vis[k][idx >> 6] |= b;
+                std::uint8_t& c = cnt[k][idx];
+                c = static_cast<std::uint8_t>(c + (c != 255));
+              }
+              if (o != WorkspaceGrid::kFree) {
+                vis_steps = steps;
+                hit_yet = true;
+                ro.add(o, static_cast<float>(cur.t()));
+                more = cur.next();
+                break;
+              }
+            } while ((more = cur.next()));
           }
-          return true;
-        });
-        for (std::uint64_t mm = mask; mm; mm &= mm - 1) {
-          const std::size_t k = static_cast<std::size_t>(std::countr_zero(mm));
-          ++sc.nrays[k];
-          int* through = &sc.through[k * ne];
-          float* occl = &sc.occl[k * ne * ne];
-          for (int a = 0; a < ro.n; ++a) {
-            const auto e = static_cast<std::size_t>(ro.owner[a]);
-            ++through[e];
-            if (a == 0) ++sc.hit[k * ne + e];
-            for (int b = 0; b < a; ++b) {
-              float& slot = occl[e * ne + static_cast<std::size_t>(ro.owner[b])];
-              slot = std::min(slot, ro.t[b]);
+          // Behind it: occluded; the entities met are recorded.
+          if (hit_yet && more) {
+            if (m == 1) {
+              Bitset::Word* oc = occ[0];
+              do {
+                ++steps;
+                const std::size_t idx = cur.idx();
+                const std::int32_t o = owners[idx];
+                if (o == self) continue;
+                oc[idx >> 6] |= Bitset::Word{1} << (idx & 63);
+                if (o != WorkspaceGrid::kFree) ro.add(o, static_cast<float>(cur.t()));
+              } while (cur.next());
+            } else {
+              do {
+                ++steps;
+                const std::size_t idx = cur.idx();
+                const std::int32_t o = owners[idx];
+                if (o == self) continue;
+                const Bitset::Word b = Bitset::Word{1} << (idx & 63);
+                for (std::uint64_t mm = mask; mm; mm &= mm - 1) occ[std::countr_zero(mm)][idx >> 6] |= b;
+                if (o != WorkspaceGrid::kFree) ro.add(o, static_cast<float>(cur.t()));
+              } while (cur.next());
             }
           }
         }
+        fan.dir.push_back(d_W);
+        fan.mask.push_back(mask);
+        fan.vis_steps.push_back(hit_yet ? vis_steps : steps);
+        fan.rec.push_back(ro);
       }
     }
     for (std::size_t k = 0; k < m; ++k) {
       SeeResult& r = out[static_cast<std::size_t>(members[k])];
       r.occluded.subtract(r.visible);  // visible wins when rays disagree (ambiguity §7.4)
-      finishObjects(grid, ne, &sc.through[k * ne], &sc.hit[k * ne], sc.nrays[k], &sc.occl[k * ne * ne], r);
+      finishSeeMember(ctx, fan, k, r, sc);
     }
   }
+}
+
+bool updateSee(const SeeContext& ctx, const Aabb& box, SeeFans& fans, SeeScratch& sc,
+               const std::vector<SeeResult*>& result_of, std::vector<int>& changed) {
+  const WorkspaceGrid& grid = ctx.grid;
+  const std::int32_t self = static_cast<std::int32_t>(ctx.scene.agent(ctx.agent).entity.value());
+  const std::int32_t* owners = grid.owners().data();
+  const double max_d = ctx.params.max_view_distance;
+  for (SeeFan& fan : fans.fans) {
+    std::uint64_t touched_members = 0;
+    for (std::size_t ri = 0; ri < fan.dir.size(); ++ri) {
+      if (!segmentHitsBox(fan.eye, fan.dir[ri], max_d, box)) continue;
+      const std::uint64_t mask = fan.mask[ri];
+      const std::uint32_t old_vis = fan.vis_steps[ri];
+      // Re-march: a cell changes side where "seen before" (step < old_vis) and "seen now" (no hit
+      // earlier on the ray) disagree; counts and bits follow.
+      RayRecord ro;
+      bool hit_yet = false, saturated = false;
+      std::uint32_t steps = 0, vis_steps = 0;
+      marchSegment(grid, fan.eye, fan.dir[ri], max_d, [&](std::size_t idx, double t) {
+        const bool was_vis = steps < old_vis;
+        ++steps;
+        const std::int32_t o = owners[idx];
+        if (o == self) return true;
+        const bool is_vis = !hit_yet;
+        if (was_vis != is_vis) {
+          for (std::uint64_t mm = mask; mm; mm &= mm - 1) {
+            const int k = std::countr_zero(mm);
+            std::uint8_t& c = fan.count[static_cast<std::size_t>(k)][idx];
+            SeeResult* r = result_of[static_cast<std::size_t>(fan.members[static_cast<std::size_t>(k)])];
+            if (is_vis) {
+              if (c == 0) {
+                r->visible.set(idx);
+                r->occluded.reset(idx);
+              }
+              c = static_cast<std::uint8_t>(c + (c != 255));
+            } else {
+              if (c == 255) {
+                saturated = true;
+                return false;
+              }
+              if (--c == 0) {
+                r->visible.reset(idx);
+                r->occluded.set(idx);
+              }
+            }
+          }
+        }
+        if (o != WorkspaceGrid::kFree) {
+          if (!hit_yet) vis_steps = steps;
+          hit_yet = true;
+          ro.add(o, static_cast<float>(t));
+        }
+        return true;
+      });
+      if (saturated) return false;
+      const std::uint32_t new_vis = hit_yet ? vis_steps : steps;
+      if (new_vis != old_vis || !(ro == fan.rec[ri])) touched_members |= mask;
+      fan.vis_steps[ri] = new_vis;
+      fan.rec[ri] = ro;
+    }
+    for (std::uint64_t mm = touched_members; mm; mm &= mm - 1) {
+      const std::size_t k = static_cast<std::size_t>(std::countr_zero(mm));
+      finishSeeMember(ctx, fan, k, *result_of[static_cast<std::size_t>(fan.members[k])], sc);
+      changed.push_back(fan.members[k]);
+    }
+  }
+  return true;
 }
 
 }  // namespace manava::perspective::detail

@@ -155,20 +155,30 @@ void expectSame(const PerspectiveEngine& a, const PerspectiveEngine& b) {
       for (std::size_t e = 0; e < x.see[k].objects.size(); ++e) {
         EXPECT_EQ(x.see[k].objects[e].status, y.see[k].objects[e].status);
         EXPECT_EQ(x.see[k].objects[e].occluders, y.see[k].objects[e].occluders);
+        EXPECT_EQ(x.see[k].objects[e].visible_cells, y.see[k].objects[e].visible_cells);
+        EXPECT_EQ(x.see[k].objects[e].score, y.see[k].objects[e].score);
+        EXPECT_EQ(x.see[k].objects[e].fov_fraction, y.see[k].objects[e].fov_fraction);
       }
     }
     for (std::size_t k = 0; k < x.reach.size(); ++k)
       for (std::size_t h = 0; h < x.reach[k].reachable.size(); ++h) {
         EXPECT_TRUE(x.reach[k].reachable[h] == y.reach[k].reachable[h]) << "agent " << i << " reach " << k;
         EXPECT_TRUE(x.reach[k].obstructed[h] == y.reach[k].obstructed[h]);
-        for (std::size_t e = 0; e < x.reach[k].objects[h].size(); ++e)
+        for (std::size_t e = 0; e < x.reach[k].objects[h].size(); ++e) {
           EXPECT_EQ(x.reach[k].objects[h][e].obstructors, y.reach[k].objects[h][e].obstructors);
+          EXPECT_EQ(x.reach[k].objects[h][e].status, y.reach[k].objects[h][e].status);
+          EXPECT_EQ(x.reach[k].objects[h][e].reachable_cells, y.reach[k].objects[h][e].reachable_cells);
+        }
       }
-    for (int L = 0; L < kMapLevels; ++L) EXPECT_TRUE(x.see_maps[static_cast<std::size_t>(L)] == y.see_maps[static_cast<std::size_t>(L)]);
+    for (int L = 0; L < kMapLevels; ++L) {
+      EXPECT_TRUE(x.see_maps[static_cast<std::size_t>(L)] == y.see_maps[static_cast<std::size_t>(L)]);
+      EXPECT_TRUE(x.reach_maps[static_cast<std::size_t>(L)] == y.reach_maps[static_cast<std::size_t>(L)]);
+    }
     for (std::size_t e = 0; e < x.least.size(); ++e)
       for (int ab = 0; ab < 2; ++ab) {
         EXPECT_EQ(x.least[e][static_cast<std::size_t>(ab)].effort, y.least[e][static_cast<std::size_t>(ab)].effort);
         EXPECT_EQ(x.least[e][static_cast<std::size_t>(ab)].state, y.least[e][static_cast<std::size_t>(ab)].state);
+        EXPECT_EQ(x.least[e][static_cast<std::size_t>(ab)].blockers, y.least[e][static_cast<std::size_t>(ab)].blockers);
       }
   }
 }
@@ -203,6 +213,44 @@ TEST(Incremental, EqualsFullRecomputeAfterRandomEdits) {
     PerspectiveEngine full(s);
     full.computeAll();
     SCOPED_TRACE(testing::Message() << "edit " << edit << " kind " << kind);
+    expectSame(inc, full);
+    if (HasFailure()) return;
+  }
+}
+
+// Object moves on the default scene through occluded and obstructed regions: behind the box, onto
+// the table edge in front of the humans, into an agent's upper-torso sweep (states change), off the
+// table, and back. Every update must equal a fresh full computation.
+TEST(Incremental, ObjectMovesAcrossOccludedRegionsEqualFullRecompute) {
+  world::Scene s = test::dataScene("table-two-humans-pr2.yaml");
+  PerspectiveEngine inc(s);
+  inc.computeAll();
+  const EntityId tape = *s.findEntity("tape"), box = *s.findEntity("box"), bottle = *s.findEntity("bottle");
+  struct Move {
+    EntityId e;
+    Vec3 xyz;
+  };
+  const std::vector<Move> moves = {
+      {tape, {0.1, 0.32, 0.745}},    // right behind the box for human2
+      {tape, {0.25, 0.15, 0.745}},   // behind the box for human1
+      {box, {-0.1, 0.0, 0.855}},     // the box uncovers the tape, covers the bottle
+      {bottle, {0.55, 0.3, 0.855}},  // at the table edge in front of human1's lean
+      {bottle, {0.75, 0.3, 1.0}},    // into human1's upper-torso sweep
+      {tape, {-0.5, 0.3, 0.745}},
+      {box, {0.1, 0.15, 0.855}},
+      {bottle, {-0.3, -0.1, 0.855}},
+      {tape, {0.2, 0.22, 0.745}},
+  };
+  Rng rng(11);
+  for (std::size_t m = 0; m < moves.size() + 6; ++m) {
+    Move mv = m < moves.size() ? moves[m] : Move{tape, Vec3(rng.uniform(-0.55, 0.55), rng.uniform(-0.35, 0.35), 0.745)};
+    Pose X = s.entity(mv.e).X_WE;
+    X.translation() = mv.xyz;
+    s.setEntityPose(mv.e, X);
+    inc.update({{mv.e}, {}, {}});
+    PerspectiveEngine full(s);
+    full.computeAll();
+    SCOPED_TRACE(testing::Message() << "move " << m);
     expectSame(inc, full);
     if (HasFailure()) return;
   }

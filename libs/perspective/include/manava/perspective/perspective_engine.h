@@ -172,6 +172,9 @@ class PerspectiveEngine {
 
  private:
   struct Impl;
+  void recomputeAgent(std::size_t i, std::vector<VirtualState> states, bool naive);
+  void recomputeReach(std::size_t i, bool naive);
+  void recomputeSee(std::size_t i, bool naive);
   const world::Scene& scene_;
   PerspectiveParams params_;
   EffortHierarchy hierarchy_;
