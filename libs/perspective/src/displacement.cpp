@@ -14,9 +14,11 @@ namespace manava::perspective {
 namespace {
 
 /// Shortest 8-connected path length on a floor occupancy grid (m), or infinity.
-double floorPath(const std::vector<std::uint8_t>& blocked, int nx, int ny, int sx, int sy, int gx, int gy, double cell) {
+double floorPath(const std::vector<std::uint8_t>& blocked, int nx, int ny, int sx, int sy, int gx, int gy,
+                 double cell) {
   const auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < nx && y < ny; };
-  if (!inside(sx, sy) || !inside(gx, gy) || blocked[static_cast<std::size_t>(gy * nx + gx)]) return std::numeric_limits<double>::infinity();
+  if (!inside(sx, sy) || !inside(gx, gy) || blocked[static_cast<std::size_t>(gy * nx + gx)])
+    return std::numeric_limits<double>::infinity();
   std::vector<double> dist(static_cast<std::size_t>(nx * ny), std::numeric_limits<double>::infinity());
   using Node = std::pair<double, int>;
   std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
@@ -45,7 +47,8 @@ double floorPath(const std::vector<std::uint8_t>& blocked, int nx, int ny, int s
 
 }  // namespace
 
-std::vector<DisplacementCandidate> PerspectiveEngine::displacement(AgentId agent_id, EntityId object, Ability ability) const {
+std::vector<DisplacementCandidate> PerspectiveEngine::displacement(AgentId agent_id, EntityId object,
+                                                                   Ability ability) const {
   const world::Agent& agent = scene_.agent(agent_id);
   const world::AgentModel& model = *agent.model;
   const world::AgentSemantics& sem = model.semantics;
@@ -63,8 +66,25 @@ std::vector<DisplacementCandidate> PerspectiveEngine::displacement(AgentId agent
   for (const world::Arm& a : sem.arms) arm = std::max(arm, a.reach_length * params_.reach_scale);
   if (sem.torso_lean >= 0) {
     const int link = model.kinematics.joints[static_cast<std::size_t>(sem.torso_lean)].child_link;
-    torso = (X_WL[static_cast<std::size_t>(sem.arms[0].shoulder_link)].translation() - X_WL[static_cast<std::size_t>(link)].translation()).norm();
+    torso = (X_WL[static_cast<std::size_t>(sem.arms[0].shoulder_link)].translation() -
+             X_WL[static_cast<std::size_t>(link)].translation())
+                .norm();
+  } else {
+    // An agent that cannot lean (a mobile robot): its shoulders' horizontal offset from the base
+    // is what the torso adds to the arm.
+    for (const world::Arm& a : sem.arms) {
+      const Vec3 v = X_WL[static_cast<std::size_t>(a.shoulder_link)].translation() - agent.X_WB.translation();
+      torso = std::max(torso, std::hypot(v.x(), v.y()));
+    }
   }
+  // Base headings tried at each position: facing the object; an agent that cannot lean also turns
+  // its base to bring one shoulder closer (its arm, not its torso, must close the distance).
+  std::vector<double> yaw_offsets{0.0};
+  if (sem.torso_lean < 0)
+    for (double d : {30.0, 60.0, 90.0}) {
+      yaw_offsets.push_back(deg2rad(d));
+      yaw_offsets.push_back(-deg2rad(d));
+    }
   const double r_max = arm + torso;
   // Floor grid over the workspace: blocked where any non-agent entity has cells 5 cm..1.8 m high.
   const world::Workspace& ws = scene_.workspace;
@@ -78,12 +98,15 @@ std::vector<DisplacementCandidate> PerspectiveEngine::displacement(AgentId agent
     if (EntityId(static_cast<std::uint32_t>(e)) == agent.entity) continue;
     const Aabb b = scene_.entityAabb(EntityId(static_cast<std::uint32_t>(e)));
     if (b.empty() || b.max.z() < 0.05 || b.min.z() > 1.8) continue;
-    const int x0 = static_cast<int>(std::floor((b.min.x() - ws.min.x()) / fc)) - infl, x1 = static_cast<int>(std::floor((b.max.x() - ws.min.x()) / fc)) + infl;
-    const int y0 = static_cast<int>(std::floor((b.min.y() - ws.min.y()) / fc)) - infl, y1 = static_cast<int>(std::floor((b.max.y() - ws.min.y()) / fc)) + infl;
+    const int x0 = static_cast<int>(std::floor((b.min.x() - ws.min.x()) / fc)) - infl,
+              x1 = static_cast<int>(std::floor((b.max.x() - ws.min.x()) / fc)) + infl;
+    const int y0 = static_cast<int>(std::floor((b.min.y() - ws.min.y()) / fc)) - infl,
+              y1 = static_cast<int>(std::floor((b.max.y() - ws.min.y()) / fc)) + infl;
     for (int y = std::max(0, y0); y <= std::min(ny - 1, y1); ++y)
       for (int x = std::max(0, x0); x <= std::min(nx - 1, x1); ++x) blocked[static_cast<std::size_t>(y * nx + x)] = 1;
   }
-  const int sx = static_cast<int>(std::floor((start.x() - ws.min.x()) / fc)), sy = static_cast<int>(std::floor((start.y() - ws.min.y()) / fc));
+  const int sx = static_cast<int>(std::floor((start.x() - ws.min.x()) / fc)),
+            sy = static_cast<int>(std::floor((start.y() - ws.min.y()) / fc));
   // The agent gets up from where it is (a sofa, a chair): free its own footprint.
   const int free_r = static_cast<int>(std::ceil(params_.stand_up_clearance / fc));
   for (int y = sy - free_r; y <= sy + free_r; ++y)
@@ -99,55 +122,60 @@ std::vector<DisplacementCandidate> PerspectiveEngine::displacement(AgentId agent
     for (int k = 0; k < n_arc; ++k) {
       const double a = 2 * kPi * k / n_arc;
       const Vec3 base(target.x() + r * std::cos(a), target.y() + r * std::sin(a), 0.0);
-      const double yaw = std::atan2(target.y() - base.y(), target.x() - base.x());
-      const Pose X_WB = makePose(base, Vec3(0, 0, yaw));
-      world::forwardKinematics(model.kinematics, X_WB, q, X_WL);
-      if (impl_->collision.agentCollides(scene_, agent_id, X_WL)) continue;
-      // Lean in steps until the object is reached/seen, upper-torso collision or the limit.
-      Eigen::VectorXd qq = q;
-      double lean = 0;
-      bool ok = false;
-      while (true) {
-        world::forwardKinematics(model.kinematics, X_WB, qq, X_WL);
-        if (lean > 0 && impl_->collision.agentCollides(scene_, agent_id, X_WL, sem.upper_torso_links)) break;
-        if (ability == Ability::kReach) {
-          for (const world::Arm& arm_s : sem.arms) {
-            const Vec3 sh = X_WL[static_cast<std::size_t>(arm_s.shoulder_link)].translation();
-            const double rr = arm_s.reach_length * params_.reach_scale;
+      for (double yaw_off : yaw_offsets) {
+        const double yaw = std::atan2(target.y() - base.y(), target.x() - base.x()) + yaw_off;
+        const Pose X_WB = makePose(base, Vec3(0, 0, yaw));
+        world::forwardKinematics(model.kinematics, X_WB, q, X_WL);
+        if (impl_->collision.agentCollides(scene_, agent_id, X_WL)) continue;
+        // Lean in steps until the object is reached/seen, upper-torso collision or the limit.
+        Eigen::VectorXd qq = q;
+        double lean = 0;
+        bool ok = false;
+        while (true) {
+          world::forwardKinematics(model.kinematics, X_WB, qq, X_WL);
+          if (lean > 0 && impl_->collision.agentCollides(scene_, agent_id, X_WL, sem.upper_torso_links)) break;
+          if (ability == Ability::kReach) {
+            for (const world::Arm& arm_s : sem.arms) {
+              const Vec3 sh = X_WL[static_cast<std::size_t>(arm_s.shoulder_link)].translation();
+              const double rr = arm_s.reach_length * params_.reach_scale;
+              cells.forEach([&](std::size_t c) {
+                if (ok || (grid_->center(c) - sh).norm() > rr) return;
+                if (detail::segmentFree(*grid_, sh, c, self, obj)) ok = true;
+              });
+              if (ok) break;
+            }
+          } else {
+            const Pose X_WE = X_WL[static_cast<std::size_t>(sem.eye_link)] * sem.X_LE;
             cells.forEach([&](std::size_t c) {
-              if (ok || (grid_->center(c) - sh).norm() > rr) return;
-              if (detail::segmentFree(*grid_, sh, c, self, obj)) ok = true;
+              if (ok) return;
+              const Vec3 v = X_WE.linear().transpose() * (grid_->center(c) - X_WE.translation());
+              if (v.norm() > params_.max_view_distance || v.x() <= 0) return;
+              if (std::abs(std::atan2(v.y(), v.x())) > 0.5 * sem.fov_h) return;
+              if (detail::segmentFree(*grid_, X_WE.translation(), c, self, obj)) ok = true;
             });
-            if (ok) break;
           }
-        } else {
-          const Pose X_WE = X_WL[static_cast<std::size_t>(sem.eye_link)] * sem.X_LE;
-          cells.forEach([&](std::size_t c) {
-            if (ok) return;
-            const Vec3 v = X_WE.linear().transpose() * (grid_->center(c) - X_WE.translation());
-            if (v.norm() > params_.max_view_distance || v.x() <= 0) return;
-            if (std::abs(std::atan2(v.y(), v.x())) > 0.5 * sem.fov_h) return;
-            if (detail::segmentFree(*grid_, X_WE.translation(), c, self, obj)) ok = true;
-          });
+          if (ok || sem.torso_lean < 0) break;
+          const int qi = model.kinematics.joints[static_cast<std::size_t>(sem.torso_lean)].q_index;
+          const double upper = model.kinematics.joints[static_cast<std::size_t>(sem.torso_lean)].upper;
+          if (qq[qi] >= upper - 1e-9) break;
+          qq[qi] = std::min(upper, qq[qi] + params_.lean_step_rad);
+          lean += params_.lean_step_rad;
         }
-        if (ok || sem.torso_lean < 0) break;
-        const int qi = model.kinematics.joints[static_cast<std::size_t>(sem.torso_lean)].q_index;
-        const double upper = model.kinematics.joints[static_cast<std::size_t>(sem.torso_lean)].upper;
-        if (qq[qi] >= upper - 1e-9) break;
-        qq[qi] = std::min(upper, qq[qi] + params_.lean_step_rad);
-        lean += params_.lean_step_rad;
+        if (!ok) continue;
+        const int gx = static_cast<int>(std::floor((base.x() - ws.min.x()) / fc)),
+                  gy = static_cast<int>(std::floor((base.y() - ws.min.y()) / fc));
+        const double path = floorPath(blocked, nx, ny, sx, sy, gx, gy, fc);
+        if (!std::isfinite(path)) continue;
+        out.push_back({X_WB, path, lean, standing});
+        break;  // the first heading that works at this position
       }
-      if (!ok) continue;
-      const int gx = static_cast<int>(std::floor((base.x() - ws.min.x()) / fc)), gy = static_cast<int>(std::floor((base.y() - ws.min.y()) / fc));
-      const double path = floorPath(blocked, nx, ny, sx, sy, gx, gy, fc);
-      if (!std::isfinite(path)) continue;
-      out.push_back({X_WB, path, lean, standing});
     }
   }
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
     return a.path_length != b.path_length ? a.path_length < b.path_length : a.lean_rad < b.lean_rad;
   });
-  if (out.size() > static_cast<std::size_t>(params_.displacement_max_candidates)) out.resize(static_cast<std::size_t>(params_.displacement_max_candidates));
+  if (out.size() > static_cast<std::size_t>(params_.displacement_max_candidates))
+    out.resize(static_cast<std::size_t>(params_.displacement_max_candidates));
   return out;
 }
 
@@ -159,7 +187,8 @@ LeastEffort PerspectiveEngine::leastEffortWithDisplacement(AgentId agent, Entity
   if (cands.empty()) return le;
   le.effort = Effort::kDisplacement;
   le.actions = {"move_to"};
-  if (cands.front().standing && scene_.agent(agent).posture != "standing") le.actions.insert(le.actions.begin(), "stand_up");
+  if (cands.front().standing && scene_.agent(agent).posture != "standing")
+    le.actions.insert(le.actions.begin(), "stand_up");
   if (cands.front().lean_rad > 0) le.actions.push_back("lean_forward");
   le.state = "D";
   le.displaced_base = cands.front().X_WB;

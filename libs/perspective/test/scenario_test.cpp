@@ -3,6 +3,8 @@
 
 #include "manava/perspective/map_algebra.h"
 #include "manava/perspective/perspective_engine.h"
+#include "manava/world/collision.h"
+#include "manava/world/kinematics.h"
 #include "test_util.h"
 
 namespace manava::perspective {
@@ -87,6 +89,43 @@ TEST(ScenarioS8, SofaHumanNeedsDisplacement) {
   for (std::size_t i = 1; i < cands.size(); ++i) EXPECT_LE(cands[i - 1].path_length, cands[i].path_length);
   // Every candidate is within arm + torso length of the toy.
   for (const auto& c : cands) EXPECT_LT((c.X_WB.translation().head<2>() - s.entityAabb(toy).center().head<2>()).norm(), 1.3);
+}
+
+// A mobile robot that cannot lean (the PR2 of the default scene): the box is out of its arm's reach
+// from where it stands, so it must drive; displacement finds collision-free base poses, turning the
+// base to bring a shoulder within arm length, with a floor path from where it is.
+TEST(Displacement, MobileRobotThatCannotLeanDrivesToReach) {
+  const world::Scene s = test::dataScene("table-two-humans-pr2.yaml");
+  PerspectiveEngine e(s);
+  e.computeAll();
+  const AgentId pr2 = agentNamed(s, "pr2");
+  const EntityId box = *s.findEntity("box");
+  ASSERT_LT(s.agent(pr2).model->semantics.torso_lean, 0);
+  EXPECT_EQ(e.leastEffort(pr2, box, Ability::kReach).effort, Effort::kNoPossibleKnown);
+  const LeastEffort d = e.leastEffortWithDisplacement(pr2, box, Ability::kReach);
+  EXPECT_EQ(d.effort, Effort::kDisplacement);
+  EXPECT_EQ(d.actions, std::vector<std::string>{"move_to"});
+  ASSERT_TRUE(d.displaced_base.has_value());
+  const auto cands = e.displacement(pr2, box, Ability::kReach);
+  ASSERT_FALSE(cands.empty());
+  for (std::size_t i = 1; i < cands.size(); ++i) EXPECT_LE(cands[i - 1].path_length, cands[i].path_length);
+  world::CollisionWorld cw(s);
+  const world::Agent& a = s.agent(pr2);
+  const Aabb b = s.entityAabb(box);
+  for (const auto& c : cands) {
+    EXPECT_EQ(c.lean_rad, 0.0);
+    EXPECT_GT(c.path_length, 0.0);
+    std::vector<Pose> X_WL;
+    world::forwardKinematics(a.model->kinematics, c.X_WB, a.q, X_WL);
+    EXPECT_FALSE(cw.agentCollides(s, pr2, X_WL));
+    // Some shoulder is within arm length of the box.
+    double best = 1e9;
+    for (const world::Arm& arm : a.model->semantics.arms) {
+      const Vec3 sh = X_WL[static_cast<std::size_t>(arm.shoulder_link)].translation();
+      best = std::min(best, (sh.cwiseMax(b.min).cwiseMin(b.max) - sh).norm() - arm.reach_length);
+    }
+    EXPECT_LE(best, 1e-9);
+  }
 }
 
 }  // namespace
