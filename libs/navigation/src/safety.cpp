@@ -14,6 +14,7 @@ struct Rollout {
   double collision_s = std::numeric_limits<double>::infinity();  ///< first time a gap < contact
   double min_gap_m = std::numeric_limits<double>::infinity();
   double end_gap_m = std::numeric_limits<double>::infinity();    ///< smallest gap at the last step
+  bool robot_closing = false;  ///< at the first contact the robot itself moves towards that person
   bool hits_wall = false;
 };
 
@@ -51,9 +52,21 @@ RobotCommand NavigationController::safetyFilter(const WorldView& view, const Rob
       p += v * P.rollout_dt_s * Vec2(std::cos(mid), std::sin(mid));
       th += w * P.rollout_dt_s;
       double gap = std::numeric_limits<double>::infinity();
-      for (const Near& h : near) gap = std::min(gap, (p - (h.p + t * h.v)).norm() - h.radius - rp.radius_m);
+      const Near* closest = nullptr;
+      for (const Near& h : near) {
+        const double g = (p - (h.p + t * h.v)).norm() - h.radius - rp.radius_m;
+        if (g < gap) {
+          gap = g;
+          closest = &h;
+        }
+      }
       out.min_gap_m = std::min(out.min_gap_m, gap);
-      if (gap < P.contact_gap_m && !std::isfinite(out.collision_s)) out.collision_s = t;
+      if (gap < P.contact_gap_m && !std::isfinite(out.collision_s)) {
+        out.collision_s = t;
+        const Vec2 to_person = (closest->p + t * closest->v) - p;
+        const Vec2 vel = v * Vec2(std::cos(th), std::sin(th));
+        out.robot_closing = to_person.norm() > 1e-9 && vel.dot(to_person.normalized()) > P.closing_speed_mps;
+      }
       if (k == steps) out.end_gap_m = gap;
       if (check_walls && t <= P.wall_horizon_s + 1e-9) {
         const double cl = view.structure.clearance(view.known_map, p);
@@ -84,6 +97,9 @@ RobotCommand NavigationController::safetyFilter(const WorldView& view, const Rob
   }
   double best_cost = std::numeric_limits<double>::infinity();
   RobotCommand best = desired;
+  // Fallback order: not driving into the person at contact, then the latest contact, then the
+  // largest final gap.
+  bool fb_closing = true;
   double fb_time = -1.0, fb_gap = -std::numeric_limits<double>::infinity();
   RobotCommand fallback{0.0, 0.0};
   for (std::size_t i = 0; i < cands.size(); ++i) {
@@ -92,7 +108,10 @@ RobotCommand NavigationController::safetyFilter(const WorldView& view, const Rob
     if (ro.hits_wall) continue;
     if (std::isfinite(ro.collision_s)) {
       const double tc = std::round(ro.collision_s / P.rollout_dt_s);
-      if (tc > fb_time || (tc == fb_time && ro.end_gap_m > fb_gap)) {
+      const bool better = fb_time < 0.0 || (fb_closing && !ro.robot_closing) ||
+                          (fb_closing == ro.robot_closing && (tc > fb_time || (tc == fb_time && ro.end_gap_m > fb_gap)));
+      if (better) {
+        fb_closing = ro.robot_closing;
         fb_time = tc;
         fb_gap = ro.end_gap_m;
         fallback = c;

@@ -61,6 +61,8 @@ struct SocialPlanner::StaticState {
 
 namespace {
 
+constexpr double kMilestoneRepeatM = 0.15;  ///< = the smoothing's dedupe distance
+
 /// C.3 for the whole map: every IBL shorter than d3 is impassable. Blocking them all up front
 /// equals Algorithm .1's lazy blocking at its fixed point (a crossed short IBL is blocked and the
 /// path re-planned until none is crossed), without the extra A* rounds.
@@ -279,8 +281,17 @@ PlanResult SocialPlanner::plan(const PlanRequest& req) {
       out.status = PlanStatus::kWait;
       break;
     }
+    // Fixed point of Algorithm .3: milestones that repeat earlier ones (within the smoothing's
+    // dedupe distance) cannot change the path, so the conflict is as resolved as the room allows.
+    std::vector<Vec2> fresh;
+    for (const Vec2& p : added) {
+      bool repeat = false;
+      for (const auto& [t, q] : fm_d) repeat = repeat || (p - q).norm() < kMilestoneRepeatM;
+      if (!repeat) fresh.push_back(p);
+    }
+    if (fresh.empty()) break;
     const double v = rules_.robot.nominal_speed_mps;
-    for (const Vec2& p : added) fm_d.emplace_back(detail::arcParam(out.path_M, p) / v, p);
+    for (const Vec2& p : fresh) fm_d.emplace_back(detail::arcParam(out.path_M, p) / v, p);
     std::stable_sort(fm_d.begin(), fm_d.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     if (req.deadline.expired()) {
       out.status = PlanStatus::kTimeout;

@@ -17,8 +17,8 @@ namespace manava::navigation {
 /// constant command (accelerations limited) against the people's linear prediction and the known
 /// walls. The tracking command passes unchanged when its rollout keeps `comfort_gap_m`; otherwise
 /// the cheapest admissible sample (closest to the tracking command, larger gaps preferred) is
-/// taken; when no sample is admissible the one whose collision comes latest (then the largest
-/// final gap) is taken — stopping, swerving or backing off from a person who walks at the robot
+/// taken; when no sample is admissible the one that is not itself driving into the person at
+/// contact, then whose contact comes latest, then with the largest final gap, is taken — stopping, swerving or backing off from a person who walks at the robot
 /// (replayed people do not react). Gaps are body to body: centre distance minus both radii.
 struct SafetyParams {
   bool enabled = true;               ///< the social robot only; baselines keep the plain stop rule
@@ -33,6 +33,7 @@ struct SafetyParams {
   double reverse_speed_mps = 0.3;    ///< backing-off speed (also limited by RobotParams::max_reverse_speed_mps)
   double turn_weight = 0.3;          ///< cost per rad/s of turn-rate change vs the tracking command
   double gap_weight = 3.0;           ///< cost per metre that the smallest gap lacks to comfort_gap_m
+  double closing_speed_mps = 0.1;    ///< fallback: contacts where the robot closes faster than this rank last
 };
 
 /// Timing and tracking settings of the controllers.
