@@ -291,9 +291,20 @@ void GuidedPerson::step(const navigation::WorldView& view, navigation::PersonSta
         target = view.robot.p_M + rot(view.robot.theta_rad, kBehind);
       }
       if (view.structure.clearance(view.true_map, target) < 0.45) {
-        // No room behind either (a wall or a pillar): close up toward the robot from where the person is.
-        const Vec2 away = self.p_M - view.robot.p_M;
-        target = view.robot.p_M + (away.norm() > 1e-6 ? Vec2(0.9 * away.normalized()) : Vec2::Zero());
+        // No room behind either (a wall or a pillar): the free spot 1.3 m from the robot closest to behind it.
+        bool found = false;
+        for (double a : {150.0, -150.0, 120.0, -120.0, 90.0, -90.0}) {
+          const Vec2 q = view.robot.p_M + rot(view.robot.theta_rad + deg2rad(a), Vec2(1.3, 0.0));
+          if (view.structure.clearance(view.true_map, q) >= 0.45) {
+            target = q;
+            found = true;
+            break;
+          }
+        }
+        if (!found) {
+          const Vec2 away = self.p_M - view.robot.p_M;
+          target = view.robot.p_M + (away.norm() > 1e-6 ? Vec2(0.9 * away.normalized()) : Vec2::Zero());
+        }
       }
       const Vec2 err = target - self.p_M;
       if (!search_) search_ = std::make_unique<navigation::GridSearch>(view.true_map, view.structure);
