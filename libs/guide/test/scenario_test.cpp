@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "manava/core/file_io.h"
 #include "manava/guide/guide_run.h"
@@ -218,6 +219,40 @@ TEST(GuideInput, BadBehaviourAndPointsAreInputErrors) {
   EXPECT_THROW(runGuide(s, ControllerKind::kGuide, 1, params(), rules()), InputError);
   s = syntheticHallScenario("/nonexistent/track.csv");
   EXPECT_THROW(runGuide(s, ControllerKind::kGuide, 1, params(), rules()), InputError);
+}
+
+TEST(GuideInput, RecordedTrackIsReplayedWithoutGroundTruth) {
+  const auto dir = std::filesystem::temp_directory_path() / "manava_guide_test";
+  std::filesystem::create_directories(dir);
+  const auto csv = dir / "walker.csv";
+  // A walker at 0.6 m/s along the hall, around the pillar, behind the robot's start.
+  const std::vector<Vec2> way{{1.7, 4.5}, {18.5, 4.5}, {20.0, 6.2}, {21.5, 4.5}, {26.5, 4.5}};
+  std::string text = "frame,time_s,ped_id,x_m,y_m\n";
+  for (int k = 0; k <= 150; ++k) {
+    const double t = 0.4 * k;
+    double left = 0.6 * t;
+    Vec2 p = way.back();
+    for (std::size_t i = 1; i < way.size(); ++i) {
+      const double l = (way[i] - way[i - 1]).norm();
+      if (left <= l) {
+        p = way[i - 1] + (way[i] - way[i - 1]) * (left / l);
+        break;
+      }
+      left -= l;
+    }
+    text += std::to_string(k) + "," + std::to_string(t) + ",7," + std::to_string(p.x()) + "," + std::to_string(p.y()) + "\n";
+  }
+
+  writeFileAtomic(csv, text);
+  const GuideRun r = run(csv.string());
+  SCOPED_TRACE(describe(r));
+  EXPECT_EQ(r.metrics.unnecessary_deviations, -1);  // no ground truth for a recorded person
+  ASSERT_FALSE(r.sim.people.empty());
+  // The replayed walker does not react to the robot; it is followed from start to end.
+  EXPECT_NEAR(r.sim.people[0][100].p_M.x(), 1.7 + 0.6 * 10.0, 0.05);
+  EXPECT_NEAR(r.sim.people[0].front().p_M.x(), 1.7, 1e-6);
+  writeFileAtomic(dir / "bad.csv", "frame,time_s,ped_id,x_m\n1,0,1,2\n");
+  EXPECT_THROW(run((dir / "bad.csv").string()), InputError);
 }
 
 TEST(RealMap, GuideOnTheLaasMap) {
