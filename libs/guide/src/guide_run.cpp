@@ -41,8 +41,9 @@ void checkFree(const navigation::OccupancyGrid& map, const navigation::Structure
   if (!map.inside(c) || map.blocked(c) || s.clearance(map, p) < radius) {
     std::ostringstream got;
     got << "(" << p.x() << ", " << p.y() << ")" << (!map.inside(c) ? " outside the map" : " in or too close to an obstacle");
-    throw InputError(InputIssue{{map.name, 0, 0}, key, "a free point with " + std::to_string(radius) + " m clearance",
-                                got.str()});
+    std::ostringstream want;
+    want << "a free point with " << radius << " m clearance";
+    throw InputError(InputIssue{{map.name, 0, 0}, key, want.str(), got.str()});
   }
 }
 
