@@ -45,13 +45,14 @@ struct ControllerParams {
   double deviation_replan_m = 0.6;   ///< replan when the robot is this far off its path
   double reactive_horizon_s = 4.0;   ///< PRR: look-ahead for point collisions
   double reactive_collision_margin_m = 0.1;
-  double safety_stop_margin_m = 0.1; ///< stop when a person's body is this close ahead (all robots)
+  double safety_stop_margin_m = 0.1; ///< baselines: stop when a person's body is this close ahead (the social robot uses `safety`)
   double plan_deadline_s = 0.5;
   SafetyParams safety;               ///< local safety layer (social robot)
 };
 
 /// One controller class for the four planners (PlannerKind), so every robot in a comparison
-/// shares tracking, safety stop and obstacle handling and differs only in how it plans.
+/// shares tracking and obstacle handling and differs in how it plans; the social robot adds the
+/// SafetyParams layer, the baselines keep the plain stop for a body ahead.
 class NavigationController : public RobotController {
  public:
   NavigationController(PlannerKind kind, const RuleSet& rules, ControllerParams params = {}, std::uint64_t seed = 1);
