@@ -283,7 +283,7 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
   }
   tv[Trigger::kAtLastSeen] = !visible && state == GuideState::kSearch &&
                              ((robot.p_M - last_seen_.p_M).norm() < params_.last_seen_radius_m ||
-                              follower_.finished(robot.p_M, 0.3));
+                              follower_.finished(robot.p_M, params_.last_seen_radius_m));
   tv[Trigger::kDisengaged] = state != GuideState::kGuide && state != GuideState::kSlow;
   tv.disengaged_since_s = disengaged_since_;
   tv[Trigger::kGoalReached] = (robot.p_M - goal_).norm() <= params_.goal_tolerance_m;
@@ -305,7 +305,10 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
       v = follower_.progress() + 1 < fetch_from_ ? params_.deviate_speed_mps : params_.fetch_speed_mps;
       if (visible && to_robot.norm() < 1.2) v = std::min(v, params_.fetch_speed_mps);
       break;
-    case GuideState::kSearch: v = params_.nominal_speed_mps; break;
+    case GuideState::kSearch:
+      // At the end of the search path: stand and look (no dithering around the end point).
+      v = follower_.finished(robot.p_M, params_.last_seen_radius_m) ? 0.0 : params_.nominal_speed_mps;
+      break;
     default: v = 0.0;
   }
   if (v <= 0.0) return {0.0, 0.0};
