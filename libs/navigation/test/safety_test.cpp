@@ -1,0 +1,72 @@
+// The social robot's safety layer against people who do not react: a walker stepping out from
+// behind an occluder across the path, and a walker heading at a robot that first turns in place.
+#include <gtest/gtest.h>
+
+#include "manava/navigation/scenarios.h"
+
+namespace manava::navigation {
+namespace {
+
+Scenario openArea() {
+  Scenario s;
+  s.name = "safety";
+  s.map = OccupancyGrid(400, 200, 0.05);
+  s.map.fillRect({0, 0}, {20, 0.05}, CellState::kOccupied);
+  s.map.fillRect({0, 9.95}, {20, 10}, CellState::kOccupied);
+  s.map.fillRect({0, 0}, {0.05, 10}, CellState::kOccupied);
+  s.map.fillRect({19.95, 0}, {20, 10}, CellState::kOccupied);
+  s.max_time_s = 30.0;
+  return s;
+}
+
+PersonSpec scripted(int id, Vec2 from, Vec2 to, double speed, double start_s) {
+  PersonSpec p;
+  p.initial.id = id;
+  p.initial.p_M = from;
+  p.initial.facing_rad = std::atan2(to.y() - from.y(), to.x() - from.x());
+  p.waypoints_M = {from, to};
+  p.speed_mps = speed;
+  p.start_s = start_s;
+  return p;
+}
+
+ControllerParams withSafety(bool on) {
+  ControllerParams c;
+  c.safety.enabled = on;
+  return c;
+}
+
+TEST(Safety, WalkerStepsOutFromBehindAnOccluderAcrossThePath) {
+  // The robot drives +x along y = 5; a block (x 9–10, y 5.6–9) hides a walker at (10.5, 7.5)
+  // who starts at t = 8.6 s and crosses y = 5 at x = 10.5 about when the robot gets there. The
+  // planner sees them too late to replan around them; the safety layer has to brake or swerve.
+  Scenario s = openArea();
+  s.map.fillRect({9.0, 5.6}, {10.0, 9.0}, CellState::kOccupied);
+  s.start.p_M = {3.0, 5.0};
+  s.goal_M = {17.0, 5.0};
+  s.people.push_back(scripted(1, {10.5, 7.5}, {10.5, 1.0}, 1.3, 8.6));
+  const RuleSet R;
+  const ScenarioRun on = runScenario(s, PlannerKind::kSocial, R, 1, withSafety(true));
+  EXPECT_EQ(on.metrics.collisions, 0);
+  EXPECT_TRUE(on.metrics.success);
+  const ScenarioRun off = runScenario(s, PlannerKind::kSocial, R, 1, withSafety(false));
+  EXPECT_GE(off.metrics.collisions, 1) << "the scenario no longer needs the safety layer";
+  EXPECT_GT(on.metrics.min_person_distance_m, 0.3 + 0.25 + 0.1);
+}
+
+TEST(Safety, WalkerHeadingAtTheRobotWhileItTurnsIsAvoided) {
+  // The robot starts facing away from its goal (it must turn in place first) and a walker comes
+  // straight at it from the goal side.
+  Scenario s = openArea();
+  s.start.p_M = {6.0, 5.0};
+  s.start.theta_rad = kPi;
+  s.goal_M = {16.0, 5.0};
+  s.people.push_back(scripted(1, {9.0, 5.0}, {1.0, 5.0}, 1.3, 0.0));
+  const RuleSet R;
+  const ScenarioRun on = runScenario(s, PlannerKind::kSocial, R, 1, withSafety(true));
+  EXPECT_EQ(on.metrics.collisions, 0);
+  EXPECT_TRUE(on.metrics.success);
+}
+
+}  // namespace
+}  // namespace manava::navigation
