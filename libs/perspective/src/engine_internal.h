@@ -82,7 +82,7 @@ struct ReachCache {
   std::size_t used = 0;
   std::unordered_map<std::uint64_t, int> by_key;  ///< (hand, shoulder cell) -> walk
   std::vector<std::vector<std::vector<int>>> state_walks;  ///< [reach state][hand] -> walks
-  std::vector<std::int32_t> own, blk;  ///< walk scratch
+  std::vector<std::int32_t> blk;  ///< walk scratch
   bool valid = false;                  ///< walks match the results (false after the naive reference)
   void clear() {
     used = 0;

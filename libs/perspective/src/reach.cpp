@@ -240,10 +240,9 @@ void rewalk(const ReachContext& ctx, ReachWalk& w, ReachCache& cache) {
   Bitset::Word* rw = w.reach.data();
   Bitset::Word* ow = w.obst.data();
   const std::size_t ne_entries = st.entries.size();
-  cache.own.resize(ne_entries);
   cache.blk.resize(ne_entries);
-  std::int32_t* own_s = cache.own.data();
-  std::int32_t* blk = cache.blk.data();
+  // Per entry, what its children inherit: its blocker, or itself when it has none and is occupied.
+  std::int32_t* pass = cache.blk.data();
   const std::ptrdiff_t origin = static_cast<std::ptrdiff_t>(grid.index(o[0], o[1], o[2]));
   const std::ptrdiff_t base_bit = static_cast<std::ptrdiff_t>(w.lo * 64);
   const StencilEntry* E = st.entries.data();
@@ -264,15 +263,10 @@ void rewalk(const ReachContext& ctx, ReachWalk& w, ReachCache& cache) {
       own = owners[static_cast<std::size_t>(c)];
       if (own == self) own = kFree;
     }
-    own_s[i] = own;
     // Blocker: the first occupied foreign cell on the line from the shoulder (a cell of the same
     // object as this one does not block it, ambiguity §7.6; the chain keeps the first blocker).
-    std::int32_t b = kFree;
-    if (e.parent >= 0) {
-      const std::size_t p = static_cast<std::size_t>(e.parent);
-      b = blk[p] != kFree ? blk[p] : own_s[p];
-    }
-    blk[i] = b;
+    const std::int32_t b = e.parent >= 0 ? pass[e.parent] : kFree;
+    pass[i] = b != kFree ? b : own;
     if (!in) continue;
     const std::size_t bit = static_cast<std::size_t>(c - base_bit);
     if (b == kFree || (own != kFree && b == own))

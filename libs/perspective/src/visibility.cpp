@@ -300,6 +300,7 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
           }
           // Behind it: occluded; the entities met are recorded.
           if (hit_yet && more) {
+            std::int32_t last = ro.owner[0];
             if (m == 1) {
               Bitset::Word* oc = occ[0];
               do {
@@ -308,7 +309,11 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
                 const std::int32_t o = owners[idx];
                 if (o == self) continue;
                 oc[idx >> 6] |= Bitset::Word{1} << (idx & 63);
-                if (o != WorkspaceGrid::kFree) ro.add(o, static_cast<float>(cur.t()));
+                // Runs of one entity's cells: only its first cell can add it.
+                if (o != WorkspaceGrid::kFree && o != last) {
+                  ro.add(o, static_cast<float>(cur.t()));
+                  last = o;
+                }
               } while (cur.next());
             } else {
               do {
@@ -318,7 +323,10 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
                 if (o == self) continue;
                 const Bitset::Word b = Bitset::Word{1} << (idx & 63);
                 for (std::uint64_t mm = mask; mm; mm &= mm - 1) occ[std::countr_zero(mm)][idx >> 6] |= b;
-                if (o != WorkspaceGrid::kFree) ro.add(o, static_cast<float>(cur.t()));
+                if (o != WorkspaceGrid::kFree && o != last) {
+                  ro.add(o, static_cast<float>(cur.t()));
+                  last = o;
+                }
               } while (cur.next());
             }
           }

@@ -54,19 +54,29 @@ class DdaCursor {
     }
     idx_ = grid.index(ijk_[0], ijk_[1], ijk_[2]);
     t_ = t0;
+    tx_ = t_next_[0];
+    ty_ = t_next_[1];
+    tz_ = t_next_[2];
     return true;
   }
   std::size_t idx() const { return idx_; }
   double t() const { return t_; }
-  /// Moves to the next cell; false at the end of the segment or the grid.
+  /// Moves to the next cell; false at the end of the segment or the grid. The crossing times live
+  /// in registers and the axis is chosen without branches (same choice and same arithmetic as
+  /// indexing by axis: the smallest crossing, ties to the later axis as in marchSegment's rule).
   bool next() {
-    const int a = t_next_[0] < t_next_[1] ? (t_next_[0] < t_next_[2] ? 0 : 2) : (t_next_[1] < t_next_[2] ? 1 : 2);
-    t_ = t_next_[a];
+    const bool x_first = tx_ < ty_ ? tx_ < tz_ : false;
+    const bool y_first = !(tx_ < ty_) && ty_ < tz_;
+    const bool z_first = !x_first && !y_first;
+    t_ = x_first ? tx_ : (y_first ? ty_ : tz_);
     if (t_ > t1_) return false;
+    const int a = x_first ? 0 : (y_first ? 1 : 2);
     ijk_[a] += step_[a];
     if (ijk_[a] < 0 || ijk_[a] >= n_[a]) return false;
     idx_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(idx_) + dstep_[a]);
-    t_next_[a] += t_delta_[a];
+    tx_ = x_first ? tx_ + t_delta_[0] : tx_;
+    ty_ = y_first ? ty_ + t_delta_[1] : ty_;
+    tz_ = z_first ? tz_ + t_delta_[2] : tz_;
     return true;
   }
 
@@ -75,64 +85,17 @@ class DdaCursor {
   std::ptrdiff_t dstep_[3];
   double t_next_[3], t_delta_[3];
   double t_ = 0, t1_ = 0;
+  double tx_ = 0, ty_ = 0, tz_ = 0;
   std::size_t idx_ = 0;
 };
 
 template <class F>
 void marchSegment(const WorkspaceGrid& grid, const Vec3& p0, const Vec3& d, double t_max, F&& f) {
-  const world::Workspace& ws = grid.workspace();
-  const auto n = grid.dims();
-  const double c = ws.cell;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  // Clip [0, t_max] to the box (slab test).
-  double t0 = 0.0, t1 = t_max;
-  for (int a = 0; a < 3; ++a) {
-    if (std::abs(d[a]) < 1e-15) {
-      if (p0[a] < ws.min[a] || p0[a] >= ws.min[a] + n[a] * c) return;
-    } else {
-      double ta = (ws.min[a] - p0[a]) / d[a];
-      double tb = (ws.min[a] + n[a] * c - p0[a]) / d[a];
-      if (ta > tb) std::swap(ta, tb);
-      t0 = std::max(t0, ta);
-      t1 = std::min(t1, tb);
-    }
-  }
-  if (t0 > t1) return;
-  int ijk[3], step[3];
-  double t_next[3], t_delta[3];
-  for (int a = 0; a < 3; ++a) {
-    const double x = (p0[a] + t0 * d[a] - ws.min[a]) / c;
-    int i = static_cast<int>(std::floor(x));
-    i = std::clamp(i, 0, n[a] - 1);
-    ijk[a] = i;
-    if (d[a] > 1e-15) {
-      step[a] = 1;
-      t_delta[a] = c / d[a];
-      t_next[a] = (ws.min[a] + (i + 1) * c - p0[a]) / d[a];
-    } else if (d[a] < -1e-15) {
-      step[a] = -1;
-      t_delta[a] = -c / d[a];
-      t_next[a] = (ws.min[a] + i * c - p0[a]) / d[a];
-    } else {
-      step[a] = 0;
-      t_delta[a] = kInf;
-      t_next[a] = kInf;
-    }
-  }
-  const std::size_t sx = 1, sy = static_cast<std::size_t>(n[0]), sz = static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]);
-  const std::ptrdiff_t stride[3] = {static_cast<std::ptrdiff_t>(sx), static_cast<std::ptrdiff_t>(sy), static_cast<std::ptrdiff_t>(sz)};
-  std::size_t idx = grid.index(ijk[0], ijk[1], ijk[2]);
-  double t = t0;
-  while (true) {
-    if (!f(idx, t)) return;
-    int a = t_next[0] < t_next[1] ? (t_next[0] < t_next[2] ? 0 : 2) : (t_next[1] < t_next[2] ? 1 : 2);
-    t = t_next[a];
-    if (t > t1) return;
-    ijk[a] += step[a];
-    if (ijk[a] < 0 || ijk[a] >= n[a]) return;
-    idx = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(idx) + step[a] * stride[a]);
-    t_next[a] += t_delta[a];
-  }
+  DdaCursor cur;
+  if (!cur.start(grid, p0, d, t_max)) return;
+  do {
+    if (!f(cur.idx(), cur.t())) return;
+  } while (cur.next());
 }
 
 }  // namespace manava::perspective
