@@ -106,3 +106,83 @@ TEST(Cli, DemoOnBadSceneWritesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Subcommands of a layer left out of the build (MANAVA_SKIP_LAYERS) are absent from the binary.
+#define MANAVA_REQUIRE_COMMAND(name) \
+  if (run(std::string(name) + " --help").code != 0) GTEST_SKIP() << "this build has no '" name "' command"
+
+TEST(Cli, PerspectiveJsonHasTheDocumentedKeys) {
+  MANAVA_REQUIRE_COMMAND("perspective");
+  const CliRun r = run("perspective --json " + kScenes + "s7-fig4.13-two-humans-pr2-tapes.yaml");
+  ASSERT_EQ(r.code, 0) << r.out.substr(0, 400);
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"grid", "maps", "total"}) EXPECT_TRUE(j["timing_ms"].contains(k)) << k;
+  ASSERT_EQ(j["agents"].size(), 3u);
+  const auto& right = j["agents"][0];
+  EXPECT_EQ(right["id"], "human_right");
+  bool found = false;
+  for (const auto& o : right["objects"]) {
+    for (const char* k : {"effort", "actions", "score", "occluders"}) EXPECT_TRUE(o["see"].contains(k)) << k;
+    for (const char* k : {"effort", "hand", "actions", "obstructors"}) EXPECT_TRUE(o["reach"].contains(k)) << k;
+    if (o["id"] == "small_tape") {
+      found = true;
+      EXPECT_EQ(o["see"]["effort"], "Whole_Body");  // thesis S7 (Fig. 4.14)
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(Cli, PerspectiveRejectsAnUnknownEffortCap) {
+  MANAVA_REQUIRE_COMMAND("perspective");
+  const fs::path dir = tempDir("caps");
+  fs::create_directories(dir);
+  const fs::path scene = dir / "caps.yaml";
+  manava::writeFileAtomic(scene, "name: caps\nagents:\n  - {id: h, type: human, pose: {xyz: [0, 0, 0]}, max_effort: {see: Squint}}\n");
+  const CliRun r = run("perspective " + scene.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("caps.yaml:3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Squint"), std::string::npos) << r.out;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, NavigateOnTheBundledMap) {
+  MANAVA_REQUIRE_COMMAND("navigate");
+  const CliRun r = run("navigate " + std::string(MANAVA_DATA_DIR) + "/maps/corridor_door_hall.yaml --from 1,1 --to 5,5 --json");
+  ASSERT_EQ(r.code, 0) << r.out.substr(0, 400);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["metrics"]["success"].get<bool>());
+  EXPECT_EQ(j["metrics"]["collisions"].get<double>(), 0.0);
+  EXPECT_GE(j["metrics"]["path_length_m"].get<double>(), j["metrics"]["shortest_length_m"].get<double>() - 1e-6);
+  ASSERT_FALSE(j["path"].empty());
+  for (const char* k : {"x", "y", "t"}) EXPECT_TRUE(j["path"][0].contains(k)) << k;
+}
+
+TEST(Cli, NavigateBadInput) {
+  MANAVA_REQUIRE_COMMAND("navigate");
+  EXPECT_EQ(run("navigate /no/such/map.yaml --from 1,1 --to 2,2").code, 2);
+  const CliRun r = run("navigate " + std::string(MANAVA_DATA_DIR) + "/maps/corridor_door_hall.yaml --from 1,x --to 5,5");
+  EXPECT_EQ(r.code, 2) << r.out;
+}
+
+TEST(Cli, GuideLeaveForGoodEndsInABreak) {
+  MANAVA_REQUIRE_COMMAND("guide");
+  const CliRun r = run("guide " + std::string(MANAVA_DATA_DIR) + "/guide/hall/map.yaml --from 2,4 --to 26,4 --person leave_for_good --json");
+  ASSERT_EQ(r.code, 0) << r.out.substr(0, 400);
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_FALSE(j["states"].empty());
+  EXPECT_EQ(j["states"].back()["state"], "break");
+  for (const char* k : {"goal_reached", "unnecessary_deviations", "deviations", "time_to_reengage_s", "total_time_s"})
+    EXPECT_TRUE(j["metrics"].contains(k)) << k;
+  EXPECT_FALSE(j["metrics"]["goal_reached"].get<bool>());
+}
+
+TEST(Cli, GuideRejectsAnUnknownBehaviour) {
+  MANAVA_REQUIRE_COMMAND("guide");
+  const CliRun r = run("guide " + std::string(MANAVA_DATA_DIR) + "/guide/hall/map.yaml --from 2,4 --to 26,4 --person dance");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("expected a behaviour"), std::string::npos) << r.out;
+}
+
+}  // namespace
