@@ -65,7 +65,8 @@ ReachStencil buildStencil(double radius, double cell, double base_yaw, const Rea
   const auto key = [&](int dx, int dy, int dz) {
     return static_cast<std::size_t>((dx + s.half) + side * ((dy + s.half) + side * (dz + s.half)));
   };
-  for (std::size_t i = 0; i < cands.size(); ++i) s.lut[key(cands[i].dx, cands[i].dy, cands[i].dz)] = static_cast<int>(i);
+  for (std::size_t i = 0; i < cands.size(); ++i)
+    s.lut[key(cands[i].dx, cands[i].dy, cands[i].dz)] = static_cast<int>(i);
   s.entries.resize(cands.size());
   s.lin.resize(cands.size());
   const std::ptrdiff_t nx = dims[0], nxy = static_cast<std::ptrdiff_t>(dims[0]) * dims[1];
@@ -150,7 +151,9 @@ void finishHand(const ReachContext& ctx, std::size_t h, ReachResult& out, Obstru
     const SparseCells& cells = ctx.entity_cells[e];
     r.reachable_cells = static_cast<int>(cells.countAnd(out.reachable[h]));
     const bool obstructed = r.reachable_cells == 0 && cells.intersects(out.obstructed[h]);
-    r.status = r.reachable_cells > 0 ? ReachStatus::kReachable : obstructed ? ReachStatus::kObstructed : ReachStatus::kUnreachable;
+    r.status = r.reachable_cells > 0 ? ReachStatus::kReachable
+               : obstructed          ? ReachStatus::kObstructed
+                                     : ReachStatus::kUnreachable;
     if (r.status != ReachStatus::kObstructed) continue;
     std::fill(slots.begin(), slots.end(), std::numeric_limits<float>::infinity());
     obstructorsOf(e, slots);
@@ -168,7 +171,8 @@ inline void chainObstructors(const WorkspaceGrid& grid, const ReachStencil& st, 
                              std::int32_t own, std::int32_t self, std::vector<float>& slots) {
   const auto dims = grid.dims();
   const auto& owners = grid.owners();
-  for (int q = st.entries[static_cast<std::size_t>(entry)].parent; q >= 0; q = st.entries[static_cast<std::size_t>(q)].parent) {
+  for (int q = st.entries[static_cast<std::size_t>(entry)].parent; q >= 0;
+       q = st.entries[static_cast<std::size_t>(q)].parent) {
     const StencilEntry& qe = st.entries[static_cast<std::size_t>(q)];
     const int qx = o[0] + qe.dx, qy = o[1] + qe.dy, qz = o[2] + qe.dz;
     if (qx < 0 || qy < 0 || qz < 0 || qx >= dims[0] || qy >= dims[1] || qz >= dims[2]) continue;
@@ -218,7 +222,9 @@ void naiveReach(const WorkspaceGrid& grid, const world::Scene& scene, AgentId ag
       const Bitset& cells = grid.cellsOf(EntityId(static_cast<std::uint32_t>(e)));
       r.reachable_cells = static_cast<int>(cells.countAnd(out.reachable[h]));
       const bool obstructed = cells.countAnd(out.obstructed[h]) > 0;
-      r.status = r.reachable_cells > 0 ? ReachStatus::kReachable : obstructed ? ReachStatus::kObstructed : ReachStatus::kUnreachable;
+      r.status = r.reachable_cells > 0 ? ReachStatus::kReachable
+                 : obstructed          ? ReachStatus::kObstructed
+                                       : ReachStatus::kUnreachable;
     }
   }
 }
@@ -232,7 +238,8 @@ void rewalk(const ReachContext& ctx, ReachWalk& w, ReachCache& cache) {
   const auto& o = w.o;
   const int h = st.half;
   const std::size_t first = grid.index(std::max(0, o[0] - h), std::max(0, o[1] - h), std::max(0, o[2] - h));
-  const std::size_t last = grid.index(std::min(dims[0] - 1, o[0] + h), std::min(dims[1] - 1, o[1] + h), std::min(dims[2] - 1, o[2] + h));
+  const std::size_t last =
+      grid.index(std::min(dims[0] - 1, o[0] + h), std::min(dims[1] - 1, o[1] + h), std::min(dims[2] - 1, o[2] + h));
   w.lo = first >> 6;
   const std::size_t words = (last >> 6) + 1 - w.lo;
   w.reach.assign(words, 0);
@@ -249,30 +256,40 @@ void rewalk(const ReachContext& ctx, ReachWalk& w, ReachCache& cache) {
   const std::ptrdiff_t* L = st.lin.data();
   constexpr std::int32_t kFree = WorkspaceGrid::kFree;
   // Whole cube inside the grid: no bounds tests.
-  const bool inside = o[0] - h >= 0 && o[1] - h >= 0 && o[2] - h >= 0 && o[0] + h < dims[0] && o[1] + h < dims[1] && o[2] + h < dims[2];
-  for (std::size_t i = 0; i < ne_entries; ++i) {
-    const StencilEntry& e = E[i];
-    bool in = inside;
-    if (!inside) {
-      const int x = o[0] + e.dx, y = o[1] + e.dy, z = o[2] + e.dz;
-      in = x >= 0 && y >= 0 && z >= 0 && x < dims[0] && y < dims[1] && z < dims[2];
+  const bool inside =
+      o[0] - h >= 0 && o[1] - h >= 0 && o[2] - h >= 0 && o[0] + h < dims[0] && o[1] + h < dims[1] && o[2] + h < dims[2];
+  // Owners as bytes when the scene is small (the grid then stays in cache), else as ints.
+  const auto walk = [&](const auto* own_codes, auto decode) {
+    for (std::size_t i = 0; i < ne_entries; ++i) {
+      const StencilEntry& e = E[i];
+      bool in = inside;
+      if (!inside) {
+        const int x = o[0] + e.dx, y = o[1] + e.dy, z = o[2] + e.dz;
+        in = x >= 0 && y >= 0 && z >= 0 && x < dims[0] && y < dims[1] && z < dims[2];
+      }
+      std::int32_t own = kFree;
+      const std::ptrdiff_t c = origin + L[i];
+      if (in) {
+        own = decode(own_codes[static_cast<std::size_t>(c)]);
+      }
+      // Blocker: the first occupied foreign cell on the line from the shoulder (a cell of the same
+      // object as this one does not block it, ambiguity §7.6; the chain keeps the first blocker).
+      const std::int32_t b = e.parent >= 0 ? pass[e.parent] : kFree;
+      pass[i] = b != kFree ? b : own;
+      if (!in) continue;
+      const std::size_t bit = static_cast<std::size_t>(c - base_bit);
+      if (b == kFree || (own != kFree && b == own))
+        rw[bit >> 6] |= Bitset::Word{1} << (bit & 63);
+      else
+        ow[bit >> 6] |= Bitset::Word{1} << (bit & 63);
     }
-    std::int32_t own = kFree;
-    const std::ptrdiff_t c = origin + L[i];
-    if (in) {
-      own = owners[static_cast<std::size_t>(c)];
-      if (own == self) own = kFree;
-    }
-    // Blocker: the first occupied foreign cell on the line from the shoulder (a cell of the same
-    // object as this one does not block it, ambiguity §7.6; the chain keeps the first blocker).
-    const std::int32_t b = e.parent >= 0 ? pass[e.parent] : kFree;
-    pass[i] = b != kFree ? b : own;
-    if (!in) continue;
-    const std::size_t bit = static_cast<std::size_t>(c - base_bit);
-    if (b == kFree || (own != kFree && b == own))
-      rw[bit >> 6] |= Bitset::Word{1} << (bit & 63);
-    else
-      ow[bit >> 6] |= Bitset::Word{1} << (bit & 63);
+  };
+  if (!grid.ownerCodes().empty()) {
+    const std::uint8_t self_c = static_cast<std::uint8_t>(self + 1);
+    walk(grid.ownerCodes().data(),
+         [self_c](std::uint8_t o) { return o == 0 || o == self_c ? kFree : static_cast<std::int32_t>(o) - 1; });
+  } else {
+    walk(owners.data(), [self](std::int32_t o) { return o == self ? kFree : o; });
   }
 }
 
@@ -306,8 +323,14 @@ void composeReach(const ReachContext& ctx, const ReachCache& cache, const std::v
   out.obstructed.resize(arms);
   out.objects.resize(arms);
   for (std::size_t h = 0; h < arms; ++h) {
-    if (out.reachable[h].size() != n) out.reachable[h] = Bitset(n); else out.reachable[h].clear();
-    if (out.obstructed[h].size() != n) out.obstructed[h] = Bitset(n); else out.obstructed[h].clear();
+    if (out.reachable[h].size() != n)
+      out.reachable[h] = Bitset(n);
+    else
+      out.reachable[h].clear();
+    if (out.obstructed[h].size() != n)
+      out.obstructed[h] = Bitset(n);
+    else
+      out.obstructed[h].clear();
     out.objects[h].resize(ne);
     auto& rw = out.reachable[h].words();
     auto& ow = out.obstructed[h].words();
@@ -352,7 +375,8 @@ void updateReach(const ReachContext& ctx, const std::vector<std::size_t>& touche
         if (mark[static_cast<std::size_t>(i)]) continue;
         mark[static_cast<std::size_t>(i)] = 1;
         dirty.push_back(i);
-        for (int q = st.child_start[static_cast<std::size_t>(i)]; q < st.child_start[static_cast<std::size_t>(i) + 1]; ++q)
+        for (int q = st.child_start[static_cast<std::size_t>(i)]; q < st.child_start[static_cast<std::size_t>(i) + 1];
+             ++q)
           stack.push_back(st.children[static_cast<std::size_t>(q)]);
       }
     }
@@ -401,7 +425,9 @@ void updateReach(const ReachContext& ctx, const std::vector<std::size_t>& touche
     for (std::size_t h = 0; h < cache.state_walks[k].size(); ++h) {
       const std::vector<int>& walks = cache.state_walks[k][h];
       cells.clear();
-      for (int wi : walks) cells.insert(cells.end(), changed[static_cast<std::size_t>(wi)].begin(), changed[static_cast<std::size_t>(wi)].end());
+      for (int wi : walks)
+        cells.insert(cells.end(), changed[static_cast<std::size_t>(wi)].begin(),
+                     changed[static_cast<std::size_t>(wi)].end());
       for (std::size_t c : cells) {
         bool r = false, o = false;
         for (int wi : walks) {
@@ -435,7 +461,8 @@ void computeReach(const ReachContext& ctx, const VirtualState& s, std::size_t k,
         w.o = o;
         rewalk(ctx, w, cache);
       }
-      if (std::find(per_hand[h].begin(), per_hand[h].end(), it->second) == per_hand[h].end()) per_hand[h].push_back(it->second);
+      if (std::find(per_hand[h].begin(), per_hand[h].end(), it->second) == per_hand[h].end())
+        per_hand[h].push_back(it->second);
     }
   }
   composeReach(ctx, cache, per_hand, out);

@@ -15,7 +15,6 @@ namespace {
 
 constexpr float kInfF = std::numeric_limits<float>::infinity();
 
-
 /// az, el of a direction expressed in a frame whose +x looks forward, z up.
 inline void azEl(const Vec3& d, double& az, double& el) {
   az = std::atan2(d.y(), d.x());
@@ -105,7 +104,6 @@ std::vector<std::vector<int>> groupByEye(const std::vector<VirtualState>& states
 
 namespace {
 
-
 /// Whether direction d (member frame, +x forward) lies in the field of view |az| <= half_h,
 /// |el| <= half_v. Tangent comparisons decide away from the border; within a relative 1e-9 of it
 /// the atan2 form decides, so the answer is exactly that of the angle test.
@@ -178,9 +176,11 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
   const std::int32_t self = static_cast<std::int32_t>(ctx.scene.agent(ctx.agent).entity.value());
   const auto& sem = ctx.scene.agent(ctx.agent).model->semantics;
   const double half_h = 0.5 * sem.fov_h, half_v = 0.5 * sem.fov_v;
-  const double tan_h = half_h < 0.5 * kPi ? std::tan(half_h) : 1e300, tan_v = half_v < 0.5 * kPi ? std::tan(half_v) : 1e300;
+  const double tan_h = half_h < 0.5 * kPi ? std::tan(half_h) : 1e300,
+               tan_v = half_v < 0.5 * kPi ? std::tan(half_v) : 1e300;
   const double step = params.ray_angle_step > 0 ? params.ray_angle_step : grid.cell() / params.ray_reference_distance;
   const std::int32_t* owners = grid.owners().data();
+  const std::uint8_t* codes = grid.ownerCodes().empty() ? nullptr : grid.ownerCodes().data();
 
   const auto groups = groupByEye(states, which, params.eye_share_distance);
   fans_out.fans.resize(groups.size());
@@ -223,8 +223,14 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
     fan.count.resize(m);
     for (std::size_t k = 0; k < m; ++k) {
       SeeResult& r = out[static_cast<std::size_t>(members[k])];
-      if (r.visible.size() != n) r.visible = Bitset(n); else r.visible.clear();
-      if (r.occluded.size() != n) r.occluded = Bitset(n); else r.occluded.clear();
+      if (r.visible.size() != n)
+        r.visible = Bitset(n);
+      else
+        r.visible.clear();
+      if (r.occluded.size() != n)
+        r.occluded = Bitset(n);
+      else
+        r.occluded.clear();
       vis[k] = r.visible.words().data();
       occ[k] = r.occluded.words().data();
       fan.count[k].assign(n, 0);
@@ -246,95 +252,106 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
       const double el = el_lo + ie * step;
       const double ce = std::cos(el), se = std::sin(el);
       for (int ia = 0; ia < n_az; ++ia) {
-        const Vec3 d_W = R_WG * Vec3(ce * caz[static_cast<std::size_t>(ia)], ce * saz[static_cast<std::size_t>(ia)], se);
+        const Vec3 d_W =
+            R_WG * Vec3(ce * caz[static_cast<std::size_t>(ia)], ce * saz[static_cast<std::size_t>(ia)], se);
         std::uint64_t mask = 0;
         for (std::size_t k = 0; k < m; ++k)
           if (inFov(R_MW[k] * d_W, half_h, half_v, tan_h, tan_v)) mask |= std::uint64_t{1} << k;
         if (!mask) continue;
-        RayRecord ro;
-        bool hit_yet = false;
-        std::uint32_t steps = 0, vis_steps = 0;
-        DdaCursor cur;
-        if (cur.start(grid, eye, d_W, params.max_view_distance)) {
-          bool more = true;
-          // Up to and including the first hit: seen.
-          if (m == 1) {
-            Bitset::Word* v = vis[0];
-            std::uint8_t* cn = cnt[0];
-            do {
-              ++steps;
-              const std::size_t idx = cur.idx();
-              const std::int32_t o = owners[idx];
-              if (o == self) continue;
-              v[idx >> 6] |= Bitset::Word{1} << (idx & 63);
-              cn[idx] = static_cast<std::uint8_t>(cn[idx] + (cn[idx] != 255));
-              if (o != WorkspaceGrid::kFree) {
-                vis_steps = steps;
-                hit_yet = true;
-                ro.add(o, static_cast<float>(cur.t()));
-                more = cur.next();
-                break;
-              }
-            } while ((more = cur.next()));
-          } else {
-            do {
-              ++steps;
-              const std::size_t idx = cur.idx();
-              const std::int32_t o = owners[idx];
-              if (o == self) continue;
-              const Bitset::Word b = Bitset::Word{1} << (idx & 63);
-              for (std::uint64_t mm = mask; mm; mm &= mm - 1) {
-                const int k = std::countr_zero(mm);
-                vis[k][idx >> 6] |= b;
-                std::uint8_t& c = cnt[k][idx];
-                c = static_cast<std::uint8_t>(c + (c != 255));
-              }
-              if (o != WorkspaceGrid::kFree) {
-                vis_steps = steps;
-                hit_yet = true;
-                ro.add(o, static_cast<float>(cur.t()));
-                more = cur.next();
-                break;
-              }
-            } while ((more = cur.next()));
-          }
-          // Behind it: occluded; the entities met are recorded.
-          if (hit_yet && more) {
-            std::int32_t last = ro.owner[0];
+        // Owners as bytes when the scene is small (the grid then stays in cache), else as ints.
+        const auto march = [&]<class T>(const T* own, T self_c, T free_c, auto decode) {
+          RayRecord ro;
+          bool hit_yet = false;
+          T last = free_c;
+          std::uint32_t steps = 0, vis_steps = 0;
+          DdaCursor cur;
+          if (cur.start(grid, eye, d_W, params.max_view_distance)) {
+            bool more = true;
+            // Up to and including the first hit: seen.
             if (m == 1) {
-              Bitset::Word* oc = occ[0];
+              Bitset::Word* v = vis[0];
+              std::uint8_t* cn = cnt[0];
               do {
                 ++steps;
                 const std::size_t idx = cur.idx();
-                const std::int32_t o = owners[idx];
-                if (o == self) continue;
-                oc[idx >> 6] |= Bitset::Word{1} << (idx & 63);
-                // Runs of one entity's cells: only its first cell can add it.
-                if (o != WorkspaceGrid::kFree && o != last) {
-                  ro.add(o, static_cast<float>(cur.t()));
+                const std::int32_t o = own[idx];
+                if (o == self_c) continue;
+                v[idx >> 6] |= Bitset::Word{1} << (idx & 63);
+                cn[idx] = static_cast<std::uint8_t>(cn[idx] + (cn[idx] != 255));
+                if (o != free_c) {
+                  vis_steps = steps;
+                  hit_yet = true;
                   last = o;
+                  ro.add(decode(o), static_cast<float>(cur.t()));
+                  more = cur.next();
+                  break;
                 }
-              } while (cur.next());
+              } while ((more = cur.next()));
             } else {
               do {
                 ++steps;
                 const std::size_t idx = cur.idx();
-                const std::int32_t o = owners[idx];
-                if (o == self) continue;
+                const std::int32_t o = own[idx];
+                if (o == self_c) continue;
                 const Bitset::Word b = Bitset::Word{1} << (idx & 63);
-                for (std::uint64_t mm = mask; mm; mm &= mm - 1) occ[std::countr_zero(mm)][idx >> 6] |= b;
-                if (o != WorkspaceGrid::kFree && o != last) {
-                  ro.add(o, static_cast<float>(cur.t()));
-                  last = o;
+                for (std::uint64_t mm = mask; mm; mm &= mm - 1) {
+                  const int k = std::countr_zero(mm);
+                  vis[k][idx >> 6] |= b;
+                  std::uint8_t& c = cnt[k][idx];
+                  c = static_cast<std::uint8_t>(c + (c != 255));
                 }
-              } while (cur.next());
+                if (o != free_c) {
+                  vis_steps = steps;
+                  hit_yet = true;
+                  last = o;
+                  ro.add(decode(o), static_cast<float>(cur.t()));
+                  more = cur.next();
+                  break;
+                }
+              } while ((more = cur.next()));
+            }
+            // Behind it: occluded; the entities met are recorded.
+            if (hit_yet && more) {
+              if (m == 1) {
+                Bitset::Word* oc = occ[0];
+                do {
+                  ++steps;
+                  const std::size_t idx = cur.idx();
+                  const std::int32_t o = own[idx];
+                  if (o == self_c) continue;
+                  oc[idx >> 6] |= Bitset::Word{1} << (idx & 63);
+                  // Runs of one entity's cells: only its first cell can add it.
+                  if (o != free_c && o != last) {
+                    ro.add(decode(o), static_cast<float>(cur.t()));
+                    last = o;
+                  }
+                } while (cur.next());
+              } else {
+                do {
+                  ++steps;
+                  const std::size_t idx = cur.idx();
+                  const std::int32_t o = own[idx];
+                  if (o == self_c) continue;
+                  const Bitset::Word b = Bitset::Word{1} << (idx & 63);
+                  for (std::uint64_t mm = mask; mm; mm &= mm - 1) occ[std::countr_zero(mm)][idx >> 6] |= b;
+                  if (o != free_c && o != last) {
+                    ro.add(decode(o), static_cast<float>(cur.t()));
+                    last = o;
+                  }
+                } while (cur.next());
+              }
             }
           }
-        }
+          fan.vis_steps.push_back(hit_yet ? vis_steps : steps);
+          fan.rec.push_back(ro);
+        };
+        if (codes)
+          march(codes, static_cast<std::uint8_t>(self + 1), std::uint8_t{0},
+                [](std::uint8_t o) { return static_cast<std::int32_t>(o) - 1; });
+        else
+          march(owners, self, WorkspaceGrid::kFree, [](std::int32_t o) { return o; });
         fan.dir.push_back(d_W);
         fan.mask.push_back(mask);
-        fan.vis_steps.push_back(hit_yet ? vis_steps : steps);
-        fan.rec.push_back(ro);
       }
     }
     for (std::size_t k = 0; k < m; ++k) {

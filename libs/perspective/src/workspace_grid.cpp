@@ -74,6 +74,10 @@ WorkspaceGrid::WorkspaceGrid(const world::Scene& scene, const GridParams& params
     occupied_ |= cells_[e];
   }
   for (std::size_t e = 0; e < ne; ++e) extractSupports(scene, EntityId(static_cast<std::uint32_t>(e)));
+  if (ne < 255) {
+    owner8_.resize(n);
+    for (std::size_t c = 0; c < n; ++c) owner8_[c] = static_cast<std::uint8_t>(owner_[c] + 1);
+  }
 }
 
 bool WorkspaceGrid::cellOf(const Vec3& p, std::array<int, 3>& ijk) const {
@@ -208,6 +212,7 @@ void WorkspaceGrid::resolveOwner(std::size_t c) {
     if (cells_[e].test(c) && (best == kFree || priority_[e] < priority_[static_cast<std::size_t>(best)]))
       best = static_cast<std::int32_t>(e);
   owner_[c] = best;
+  if (!owner8_.empty()) owner8_[c] = static_cast<std::uint8_t>(best + 1);
   occupied_.assign(c, best != kFree);
 }
 

@@ -55,6 +55,9 @@ class WorkspaceGrid {
   /// Entity index occupying the cell, or kFree.
   std::int32_t owner(std::size_t idx) const { return owner_[idx]; }
   const std::vector<std::int32_t>& owners() const { return owner_; }
+  /// Owners as one byte per cell (0 free, else entity index + 1) when the scene has fewer than 255
+  /// entities (a quarter of the memory: the ray and reach loops stay in cache); empty otherwise.
+  const std::vector<std::uint8_t>& ownerCodes() const { return owner8_; }
   const Bitset& occupied() const { return occupied_; }
   /// Every cell an entity touches (including cells another entity owns).
   const Bitset& cellsOf(EntityId e) const { return cells_[e.value()]; }
@@ -81,6 +84,7 @@ class WorkspaceGrid {
   GridParams params_;
   int nx_ = 0, ny_ = 0, nz_ = 0;
   std::vector<std::int32_t> owner_;
+  std::vector<std::uint8_t> owner8_;
   std::vector<std::uint8_t> priority_;  ///< per entity: 0 object, 1 furniture, 2 agent
   Bitset occupied_;
   std::vector<Bitset> cells_;
