@@ -25,7 +25,6 @@ const char* reachStatusName(ReachStatus s) {
   return "?";
 }
 
-
 PerspectiveEngine::PerspectiveEngine(const world::Scene& scene, const PerspectiveParams& params,
                                      const EffortHierarchy& hierarchy)
     : scene_(scene), params_(params), hierarchy_(hierarchy) {
@@ -71,8 +70,8 @@ void buildStencils(const world::Scene& scene, AgentId id, const PerspectiveParam
     const double radius = arms[h].reach_length * params.reach_scale;
     const bool right = arms[h].side != "left";
     detail::ReachStencil& st = out[h];
-    if (!st.entries.empty() && st.radius == radius && st.yaw == yaw && st.cell == grid.cell() && st.back == w.back_rad &&
-        st.front == w.front_rad && st.right == right)
+    if (!st.entries.empty() && st.radius == radius && st.yaw == yaw && st.cell == grid.cell() &&
+        st.back == w.back_rad && st.front == w.front_rad && st.right == right)
       continue;
     st = detail::buildStencil(radius, grid.cell(), yaw, w, right, grid.dims());
   }
@@ -80,22 +79,25 @@ void buildStencils(const world::Scene& scene, AgentId id, const PerspectiveParam
 
 /// Recomputes maps and least efforts of one agent from its per-state results.
 void finishAgent(const world::Scene& scene, const WorkspaceGrid& grid, const PerspectiveParams& params,
-                 AgentPerspective& ap) {
+                 AgentPerspective& ap, bool rebuild_maps = true) {
   const std::size_t n = grid.cellCount(), ne = scene.entities().size();
   const world::Agent& agent = scene.agent(ap.agent);
   const std::size_t arms = agent.model->semantics.arms.size();
-  for (int L = 0; L < kMapLevels; ++L) {
-    ap.see_maps[static_cast<std::size_t>(L)] = Bitset(n);
-    ap.reach_maps[static_cast<std::size_t>(L)].assign(arms, Bitset(n));
-  }
-  for (std::size_t k = 0; k < ap.see_states.size(); ++k) {
-    const int L = static_cast<int>(ap.states[static_cast<std::size_t>(ap.see_states[k])].spec->level);
-    for (int M = L; M < kMapLevels; ++M) ap.see_maps[static_cast<std::size_t>(M)] |= ap.see[k].visible;
-  }
-  for (std::size_t k = 0; k < ap.reach_states.size(); ++k) {
-    const int L = static_cast<int>(ap.states[static_cast<std::size_t>(ap.reach_states[k])].spec->level);
-    for (int M = L; M < kMapLevels; ++M)
-      for (std::size_t h = 0; h < arms; ++h) ap.reach_maps[static_cast<std::size_t>(M)][h] |= ap.reach[k].reachable[h];
+  if (rebuild_maps) {
+    for (int L = 0; L < kMapLevels; ++L) {
+      ap.see_maps[static_cast<std::size_t>(L)] = Bitset(n);
+      ap.reach_maps[static_cast<std::size_t>(L)].assign(arms, Bitset(n));
+    }
+    for (std::size_t k = 0; k < ap.see_states.size(); ++k) {
+      const int L = static_cast<int>(ap.states[static_cast<std::size_t>(ap.see_states[k])].spec->level);
+      for (int M = L; M < kMapLevels; ++M) ap.see_maps[static_cast<std::size_t>(M)] |= ap.see[k].visible;
+    }
+    for (std::size_t k = 0; k < ap.reach_states.size(); ++k) {
+      const int L = static_cast<int>(ap.states[static_cast<std::size_t>(ap.reach_states[k])].spec->level);
+      for (int M = L; M < kMapLevels; ++M)
+        for (std::size_t h = 0; h < arms; ++h)
+          ap.reach_maps[static_cast<std::size_t>(M)][h] |= ap.reach[k].reachable[h];
+    }
   }
   // Least efforts. States are in catalogue order, which is ordered by level.
   ap.least.assign(ne, {});
@@ -184,7 +186,8 @@ void PerspectiveEngine::recomputeSee(std::size_t i, bool naive) {
     detail::computeSee(ctx, ap.states, ap.see_states, see, impl_->see_scratch, fans);
   }
   ap.see.resize(ap.see_states.size());
-  for (std::size_t k = 0; k < ap.see_states.size(); ++k) ap.see[k] = std::move(see[static_cast<std::size_t>(ap.see_states[k])]);
+  for (std::size_t k = 0; k < ap.see_states.size(); ++k)
+    ap.see[k] = std::move(see[static_cast<std::size_t>(ap.see_states[k])]);
 }
 
 void PerspectiveEngine::recomputeAgent(std::size_t i, std::vector<VirtualState> states, bool naive) {
@@ -214,8 +217,8 @@ void PerspectiveEngine::computeAll(const ComputeRequest& req) {
   impl_->swept.resize(agents_.size());
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     Stopwatch st;
-    std::vector<VirtualState> states =
-        detail::enumerateStates(scene_, agents_[i].agent, impl_->collision, params_, hierarchy_, agents_[i].caps, &impl_->swept[i]);
+    std::vector<VirtualState> states = detail::enumerateStates(scene_, agents_[i].agent, impl_->collision, params_,
+                                                               hierarchy_, agents_[i].caps, &impl_->swept[i]);
     buildStencils(scene_, agents_[i].agent, params_, *grid_, impl_->stencils[i]);
     states_ms += st.elapsedMs();
     recomputeAgent(i, std::move(states), req.naive);
@@ -302,25 +305,34 @@ void PerspectiveEngine::update(const SceneChange& change) {
     // Cells the agent shares with a moved entity change whether its own rays skip them: recompute.
     const bool self_touched = impl_->entity_cells[scene_.agent(id).entity.value()].intersects(touched);
     bool see_ok = fans.valid && !self_touched;
+    bool bits_changed = true;
     if (see_ok) {
       std::vector<SeeResult*> result_of(ap.states.size(), nullptr);
-      for (std::size_t k = 0; k < ap.see_states.size(); ++k) result_of[static_cast<std::size_t>(ap.see_states[k])] = &ap.see[k];
+      for (std::size_t k = 0; k < ap.see_states.size(); ++k)
+        result_of[static_cast<std::size_t>(ap.see_states[k])] = &ap.see[k];
       std::vector<int> changed;
       const detail::SeeContext ctx{*grid_, scene_, id, params_, impl_->entity_cells};
       see_ok = detail::updateSee(ctx, tbox, fans, impl_->see_scratch, result_of, changed);
+      bits_changed = !changed.empty();
       // The moved entities' own cells changed: their visible cell counts in every state.
       for (SeeResult& r : ap.see)
-        for (EntityId e : moved) r.objects[e.value()].visible_cells = static_cast<int>(impl_->entity_cells[e.value()].countAnd(r.visible));
+        for (EntityId e : moved)
+          r.objects[e.value()].visible_cells = static_cast<int>(impl_->entity_cells[e.value()].countAnd(r.visible));
     }
-    if (!see_ok) recomputeSee(i, false);
+    if (!see_ok) {
+      recomputeSee(i, false);
+      bits_changed = true;
+    }
     // Reach: only stencil cells whose line crosses the changed cells.
     if (impl_->reach_cache[i].valid) {
       const detail::ReachContext ctx{*grid_, scene_, id, impl_->stencils[i], impl_->entity_cells};
-      detail::updateReach(ctx, touched_cells, impl_->reach_cache[i], ap.reach);
+      if (detail::updateReach(ctx, touched_cells, moved, impl_->reach_cache[i], ap.reach)) bits_changed = true;
     } else {
       recomputeReach(i, false);
+      bits_changed = true;
     }
-    finishAgent(scene_, *grid_, params_, ap);
+    // Maps are unions of state bits: rebuilt only when some bit changed; least efforts always.
+    finishAgent(scene_, *grid_, params_, ap, bits_changed);
   }
   union_cache_.clear();
   timing_.maps_ms = total.elapsedMs();
@@ -361,7 +373,8 @@ std::vector<AbilityEdge> PerspectiveEngine::abilityGraph() const {
   std::vector<AbilityEdge> edges;
   for (const AgentPerspective& ap : agents_)
     for (EntityId o : objects())
-      edges.push_back({ap.agent, o, leastEffort(ap.agent, o, Ability::kSee).effort, leastEffort(ap.agent, o, Ability::kReach).effort});
+      edges.push_back({ap.agent, o, leastEffort(ap.agent, o, Ability::kSee).effort,
+                       leastEffort(ap.agent, o, Ability::kReach).effort});
   return edges;
 }
 

@@ -194,11 +194,13 @@ void computeReach(const ReachContext& ctx, const VirtualState& s, std::size_t k,
 void rewalk(const ReachContext& ctx, ReachWalk& w, ReachCache& cache);
 /// After the cells `touched` changed owner: re-classifies the stencil cells whose line crosses
 /// them in every walk, then the changed cells and every object of each reach result.
-void updateReach(const ReachContext& ctx, const std::vector<std::size_t>& touched, ReachCache& cache,
-                 std::vector<ReachResult>& results);
+/// Returns whether any reach bit changed (`moved`: the entities whose cells changed).
+bool updateReach(const ReachContext& ctx, const std::vector<std::size_t>& touched, const std::vector<EntityId>& moved,
+                 ReachCache& cache, std::vector<ReachResult>& results);
 /// Per-object status and obstructors of hand h of a reach result from its bitsets and walks.
+/// `only`: recompute just these objects (null: all).
 void finishReachHand(const ReachContext& ctx, const ReachCache& cache, const std::vector<int>& walks, std::size_t h,
-                     ReachResult& out);
+                     ReachResult& out, const std::vector<EntityId>* only = nullptr);
 /// Builds a reach result from its walks (bitsets, per-object status, obstructors).
 void composeReach(const ReachContext& ctx, const ReachCache& cache, const std::vector<std::vector<int>>& walks,
                   ReachResult& out);

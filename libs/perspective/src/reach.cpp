@@ -142,10 +142,12 @@ namespace {
 /// Per-object status and obstructors of one hand from its final bitsets; `obstructorsOf(e, slots)`
 /// fills the nearest distance of every obstructor of object e.
 template <class Obstructors>
-void finishHand(const ReachContext& ctx, std::size_t h, ReachResult& out, Obstructors&& obstructorsOf) {
+void finishHand(const ReachContext& ctx, std::size_t h, ReachResult& out, const std::vector<EntityId>* only,
+                Obstructors&& obstructorsOf) {
   const std::size_t ne = ctx.scene.entities().size();
   std::vector<float> slots(ne);
-  for (std::size_t e = 0; e < ne; ++e) {
+  for (std::size_t oi = 0, n_obj = only ? only->size() : ne; oi < n_obj; ++oi) {
+    const std::size_t e = only ? (*only)[oi].value() : oi;
     ObjectReach& r = out.objects[h][e];
     r = ObjectReach{};
     const SparseCells& cells = ctx.entity_cells[e];
@@ -294,11 +296,11 @@ void rewalk(const ReachContext& ctx, ReachWalk& w, ReachCache& cache) {
 }
 
 void finishReachHand(const ReachContext& ctx, const ReachCache& cache, const std::vector<int>& walks, std::size_t h,
-                     ReachResult& out) {
+                     ReachResult& out, const std::vector<EntityId>* only) {
   const WorkspaceGrid& grid = ctx.grid;
   const std::int32_t self = static_cast<std::int32_t>(ctx.scene.agent(ctx.agent).entity.value());
   const ReachStencil& st = ctx.stencils[h];
-  finishHand(ctx, h, out, [&](std::size_t e, std::vector<float>& slots) {
+  finishHand(ctx, h, out, only, [&](std::size_t e, std::vector<float>& slots) {
     const std::int32_t own = static_cast<std::int32_t>(e);
     if (own == self) return;
     // Object cells (owned by e) obstructed in a walk: every foreign owner on their line.
@@ -346,8 +348,9 @@ void composeReach(const ReachContext& ctx, const ReachCache& cache, const std::v
   }
 }
 
-void updateReach(const ReachContext& ctx, const std::vector<std::size_t>& touched, ReachCache& cache,
-                 std::vector<ReachResult>& results) {
+bool updateReach(const ReachContext& ctx, const std::vector<std::size_t>& touched, const std::vector<EntityId>& moved,
+                 ReachCache& cache, std::vector<ReachResult>& results) {
+  bool any = false;
   const WorkspaceGrid& grid = ctx.grid;
   const auto dims = grid.dims();
   const auto& owners = grid.owners();
@@ -438,9 +441,12 @@ void updateReach(const ReachContext& ctx, const std::vector<std::size_t>& touche
         out.reachable[h].assign(c, r);
         out.obstructed[h].assign(c, o && !r);
       }
-      finishReachHand(ctx, cache, walks, h, out);
+      any = any || !cells.empty();
+      // Unchanged bits: only the moved entities' own cells changed.
+      finishReachHand(ctx, cache, walks, h, out, cells.empty() ? &moved : nullptr);
     }
   }
+  return any;
 }
 
 void computeReach(const ReachContext& ctx, const VirtualState& s, std::size_t k, ReachCache& cache, ReachResult& out) {
