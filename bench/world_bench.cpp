@@ -50,8 +50,8 @@ void BM_RayCastBatch(benchmark::State& state) {
     f.caster.castBatch(f.rays, f.hits, f.viewer);
     benchmark::DoNotOptimize(f.hits.data());
   }
-  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(f.rays.size()) * state.iterations(),
-                                                    benchmark::Counter::kIsRate);
+  state.counters["rays_per_s"] =
+      benchmark::Counter(static_cast<double>(f.rays.size()) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RayCastBatch)->Unit(benchmark::kMillisecond);
 
@@ -61,8 +61,8 @@ void BM_RayCastOneByOne(benchmark::State& state) {
     for (std::size_t i = 0; i < f.rays.size(); ++i) f.hits[i] = f.caster.cast(f.rays[i], f.viewer);
     benchmark::DoNotOptimize(f.hits.data());
   }
-  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(f.rays.size()) * state.iterations(),
-                                                    benchmark::Counter::kIsRate);
+  state.counters["rays_per_s"] =
+      benchmark::Counter(static_cast<double>(f.rays.size()) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RayCastOneByOne)->Unit(benchmark::kMillisecond);
 

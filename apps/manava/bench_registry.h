@@ -21,5 +21,6 @@ const std::vector<BenchTarget>& benchTargets();
 
 }  // namespace manava::cli
 
-#define MANAVA_BENCH_TARGET(...) \
-  static const bool MANAVA_CLI_CONCAT(manava_bench_registered_, __LINE__) = ::manava::cli::registerBenchTarget(__VA_ARGS__)
+#define MANAVA_BENCH_TARGET(...)                                            \
+  static const bool MANAVA_CLI_CONCAT(manava_bench_registered_, __LINE__) = \
+      ::manava::cli::registerBenchTarget(__VA_ARGS__)

@@ -27,9 +27,10 @@ DemoSection guideSection(const DemoContext& ctx) {
     const std::string svg = "guide_" + person + ".svg";
     writeFileAtomic(ctx.out_dir / svg, guide::guideRunSvg(run, sc->map));
     const auto& m = run.metrics;
-    text += fmt::format("{} on {} map: goal with person {}, deviations {} (unnecessary {}), time {:.1f} s (direct {:.1f} s)\n",
-                        person, real ? "LAAS (real)" : "synthetic hall", m.goal_reached ? "yes" : "no", m.deviations,
-                        m.unnecessary_deviations, m.total_time_s, m.direct_time_s);
+    text += fmt::format(
+        "{} on {} map: goal with person {}, deviations {} (unnecessary {}), time {:.1f} s (direct {:.1f} s)\n", person,
+        real ? "LAAS (real)" : "synthetic hall", m.goal_reached ? "yes" : "no", m.deviations, m.unnecessary_deviations,
+        m.total_time_s, m.direct_time_s);
     std::string seq;
     for (const auto& st : run.states) seq += fmt::format(" {}@{:.1f}", guide::toString(st.state), st.t_s);
     text += "  states:" + seq + "\n";

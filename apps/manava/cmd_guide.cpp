@@ -48,10 +48,12 @@ Runner setupGuide(CLI::App& sub) {
   return [o]() {
     const auto kind = guide::controllerKindFromString(o->controller);
     if (!kind) {
-      throw InputError(InputIssue{{"command line", 0, 0}, "--controller", "guide, wait_and_move or follow_person", o->controller});
+      throw InputError(
+          InputIssue{{"command line", 0, 0}, "--controller", "guide, wait_and_move or follow_person", o->controller});
     }
     if (!(o->max_time > 0.0 && o->max_time <= 3600.0)) {
-      throw InputError(InputIssue{{"command line", 0, 0}, "--max-time", "seconds in (0, 3600]", std::to_string(o->max_time)});
+      throw InputError(
+          InputIssue{{"command line", 0, 0}, "--max-time", "seconds in (0, 3600]", std::to_string(o->max_time)});
     }
     guide::GuideScenario sc;
     sc.from_M = parsePoint(o->from, "--from");
@@ -62,7 +64,8 @@ Runner setupGuide(CLI::App& sub) {
     const bool is_track = o->person.size() > 4 && o->person.substr(o->person.size() - 4) == ".csv";
     if (!is_track) guide::GuidedPerson probe(o->person, o->seed, false);  // validates the name before loading the map
     sc.map = navigation::loadRosMap(o->map);
-    const guide::GuideParams params = o->params.empty() ? guide::defaultGuideParams() : guide::loadGuideParams(o->params);
+    const guide::GuideParams params =
+        o->params.empty() ? guide::defaultGuideParams() : guide::loadGuideParams(o->params);
     const navigation::RuleSet rules = navigation::defaultRuleSet();
     const guide::GuideRun run = guide::runGuide(sc, *kind, o->seed, params, rules);
     if (!o->svg.empty()) writeFileAtomic(o->svg, guide::guideRunSvg(run, sc.map));
@@ -72,7 +75,8 @@ Runner setupGuide(CLI::App& sub) {
     }
     std::printf("%s guiding '%s' on %s (seed %llu)\n", guide::toString(run.kind), o->person.c_str(), o->map.c_str(),
                 static_cast<unsigned long long>(o->seed));
-    for (const auto& s : run.states) std::printf("  t=%6.1f s  %-8s %s\n", s.t_s, guide::toString(s.state), s.reason.c_str());
+    for (const auto& s : run.states)
+      std::printf("  t=%6.1f s  %-8s %s\n", s.t_s, guide::toString(s.state), s.reason.c_str());
     const auto& m = run.metrics;
     std::printf("goal reached with the person: %s   deviations: %d (unnecessary: %d)   waits: %d\n",
                 m.goal_reached ? "yes" : "no", m.deviations, m.unnecessary_deviations, m.waits);
@@ -85,8 +89,8 @@ Runner setupGuide(CLI::App& sub) {
   };
 }
 
-MANAVA_COMMAND("guide", "Guide a simulated person to a goal (belief, tolerant guiding, re-engagement, search, break)", 60,
-               setupGuide);
+MANAVA_COMMAND("guide", "Guide a simulated person to a goal (belief, tolerant guiding, re-engagement, search, break)",
+               60, setupGuide);
 
 }  // namespace
 }  // namespace manava::cli

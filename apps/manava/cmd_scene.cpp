@@ -29,9 +29,13 @@ Runner setupScene(CLI::App& sub) {
     if (*mode == "check") {
       if (*json) {
         auto j = world::sceneToJson(scene);
-        nlohmann::json s{{"ok", true}, {"name", j["name"]}, {"workspace", j["workspace"]},
-                         {"entities", scene.entities().size()}, {"agents", nlohmann::json::array()}};
-        for (const auto& a : j["agents"]) s["agents"].push_back({{"id", a["id"]}, {"dof", a["dof"]}, {"model", a["model"]}});
+        nlohmann::json s{{"ok", true},
+                         {"name", j["name"]},
+                         {"workspace", j["workspace"]},
+                         {"entities", scene.entities().size()},
+                         {"agents", nlohmann::json::array()}};
+        for (const auto& a : j["agents"])
+          s["agents"].push_back({{"id", a["id"]}, {"dof", a["dof"]}, {"model", a["model"]}});
         std::printf("%s\n", s.dump(2).c_str());
       } else {
         std::printf("ok: %s", world::sceneSummary(scene).c_str());
@@ -50,8 +54,9 @@ Runner setupScene(CLI::App& sub) {
       const Vec3 p = e.X_WE.translation();
       const Vec3 s = b.size();
       std::printf("%-16s %-10s %-9s (%6.3f, %6.3f, %6.3f)   %.3f x %.3f x %.3f\n", e.name.c_str(),
-                  world::entityKindName(e.kind), e.kind == world::EntityKind::Agent ? "links" : world::shapeKind(e.shape),
-                  p.x(), p.y(), p.z(), s.x(), s.y(), s.z());
+                  world::entityKindName(e.kind),
+                  e.kind == world::EntityKind::Agent ? "links" : world::shapeKind(e.shape), p.x(), p.y(), p.z(), s.x(),
+                  s.y(), s.z());
     }
     return 0;
   };

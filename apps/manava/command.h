@@ -17,9 +17,9 @@ using Runner = std::function<int()>;
 using Setup = std::function<Runner(CLI::App& sub)>;
 
 struct CommandSpec {
-  std::string name;         ///< e.g. "navigate"; "scene check" for nested ones is "scene" + child
+  std::string name;  ///< e.g. "navigate"; "scene check" for nested ones is "scene" + child
   std::string description;
-  int order = 100;          ///< position in --help
+  int order = 100;  ///< position in --help
   Setup setup;
 };
 

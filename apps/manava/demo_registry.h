@@ -23,8 +23,8 @@ struct DemoContext {
 
 struct DemoSection {
   std::string title;
-  std::string text;        ///< printed and copied into report.md
-  nlohmann::json json;     ///< stored under demo.json["sections"][key]
+  std::string text;     ///< printed and copied into report.md
+  nlohmann::json json;  ///< stored under demo.json["sections"][key]
 };
 
 struct DemoSectionSpec {
@@ -38,6 +38,6 @@ const std::vector<DemoSectionSpec>& demoSections();
 
 }  // namespace manava::cli
 
-#define MANAVA_DEMO_SECTION(...)                                                                \
+#define MANAVA_DEMO_SECTION(...)                                           \
   static const bool MANAVA_CLI_CONCAT(manava_demo_registered_, __LINE__) = \
       ::manava::cli::registerDemoSection({__VA_ARGS__})

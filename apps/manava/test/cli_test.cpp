@@ -55,7 +55,8 @@ TEST(Cli, SceneCheckGoodAndBad) {
   EXPECT_NE(good.out.find("pr2"), std::string::npos);
   const CliRun bad = run("scene check " + kBad + "box_zero_size.yaml");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.out.find("key 'objects[0].shape.box[1]': expected a number > 0, got '0'"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("key 'objects[0].shape.box[1]': expected a number > 0, got '0'"), std::string::npos)
+      << bad.out;
   const CliRun missing = run("scene check /no/such/scene.yaml");
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.out.find("/no/such/scene.yaml"), std::string::npos);
@@ -139,7 +140,8 @@ TEST(Cli, PerspectiveRejectsAnUnknownEffortCap) {
   const fs::path dir = tempDir("caps");
   fs::create_directories(dir);
   const fs::path scene = dir / "caps.yaml";
-  manava::writeFileAtomic(scene, "name: caps\nagents:\n  - {id: h, type: human, pose: {xyz: [0, 0, 0]}, max_effort: {see: Squint}}\n");
+  manava::writeFileAtomic(
+      scene, "name: caps\nagents:\n  - {id: h, type: human, pose: {xyz: [0, 0, 0]}, max_effort: {see: Squint}}\n");
   const CliRun r = run("perspective " + scene.string());
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("caps.yaml:3"), std::string::npos) << r.out;
@@ -149,7 +151,8 @@ TEST(Cli, PerspectiveRejectsAnUnknownEffortCap) {
 
 TEST(Cli, NavigateOnTheBundledMap) {
   MANAVA_REQUIRE_COMMAND("navigate");
-  const CliRun r = run("navigate " + std::string(MANAVA_DATA_DIR) + "/maps/corridor_door_hall.yaml --from 1,1 --to 5,5 --json");
+  const CliRun r =
+      run("navigate " + std::string(MANAVA_DATA_DIR) + "/maps/corridor_door_hall.yaml --from 1,1 --to 5,5 --json");
   ASSERT_EQ(r.code, 0) << r.out.substr(0, 400);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["metrics"]["success"].get<bool>());
@@ -162,13 +165,15 @@ TEST(Cli, NavigateOnTheBundledMap) {
 TEST(Cli, NavigateBadInput) {
   MANAVA_REQUIRE_COMMAND("navigate");
   EXPECT_EQ(run("navigate /no/such/map.yaml --from 1,1 --to 2,2").code, 2);
-  const CliRun r = run("navigate " + std::string(MANAVA_DATA_DIR) + "/maps/corridor_door_hall.yaml --from 1,x --to 5,5");
+  const CliRun r =
+      run("navigate " + std::string(MANAVA_DATA_DIR) + "/maps/corridor_door_hall.yaml --from 1,x --to 5,5");
   EXPECT_EQ(r.code, 2) << r.out;
 }
 
 TEST(Cli, GuideLeaveForGoodEndsInABreak) {
   MANAVA_REQUIRE_COMMAND("guide");
-  const CliRun r = run("guide " + std::string(MANAVA_DATA_DIR) + "/guide/hall/map.yaml --from 2,4 --to 26,4 --person leave_for_good --json");
+  const CliRun r = run("guide " + std::string(MANAVA_DATA_DIR) +
+                       "/guide/hall/map.yaml --from 2,4 --to 26,4 --person leave_for_good --json");
   ASSERT_EQ(r.code, 0) << r.out.substr(0, 400);
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_FALSE(j["states"].empty());
@@ -180,7 +185,8 @@ TEST(Cli, GuideLeaveForGoodEndsInABreak) {
 
 TEST(Cli, GuideRejectsAnUnknownBehaviour) {
   MANAVA_REQUIRE_COMMAND("guide");
-  const CliRun r = run("guide " + std::string(MANAVA_DATA_DIR) + "/guide/hall/map.yaml --from 2,4 --to 26,4 --person dance");
+  const CliRun r =
+      run("guide " + std::string(MANAVA_DATA_DIR) + "/guide/hall/map.yaml --from 2,4 --to 26,4 --person dance");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("expected a behaviour"), std::string::npos) << r.out;
 }

@@ -95,8 +95,10 @@ void YamlValue::allowOnly(std::initializer_list<std::string_view> allowed) const
     if (!ok) {
       const std::string child = path_.empty() ? k : path_ + "." + k;
       const YAML::Mark m = it->first.Mark();
-      throw InputError(InputIssue{{*file_, m.line + 1, m.column + 1}, child,
-                                  "one of the keys " + joinKeys(allowed), "unknown key '" + k + "'"});
+      throw InputError(InputIssue{{*file_, m.line + 1, m.column + 1},
+                                  child,
+                                  "one of the keys " + joinKeys(allowed),
+                                  "unknown key '" + k + "'"});
     }
   }
 }
@@ -176,8 +178,6 @@ YamlValue parseYamlString(const std::string& text, const std::string& name) {
   }
 }
 
-YamlValue loadYamlFile(const std::filesystem::path& path) {
-  return parseYamlString(readTextFile(path), path.string());
-}
+YamlValue loadYamlFile(const std::filesystem::path& path) { return parseYamlString(readTextFile(path), path.string()); }
 
 }  // namespace manava

@@ -117,8 +117,8 @@ void GuideController::planDeviation(const WorldView& view) {
   rq.start_M = rec.meet.p_M;
   rq.goal_M = goal_;
   const navigation::PlanResult route = planner_->planShortest(rq);
-  rec.intermediate_goal_M = intermediateGoal(view.known_map, rec.meet.p_M,
-                                             route.path_M.size() >= 2 ? route.path_M : std::vector<Vec2>{rec.meet.p_M, goal_});
+  rec.intermediate_goal_M = intermediateGoal(
+      view.known_map, rec.meet.p_M, route.path_M.size() >= 2 ? route.path_M : std::vector<Vec2>{rec.meet.p_M, goal_});
   rec.plan = deviationPoints(view.robot.p_M, rec.meet, rec.intermediate_goal_M, params_, *search_, radius);
 
   std::vector<Vec2> pts{view.robot.p_M};
@@ -207,7 +207,9 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
   BeliefSample ctx_probe = evaluateBelief(robot.p_M, robot.v_mps, h, params_.variances.mentor, moving);
   const bool passing = h.moving(moving) && std::abs(heading_diff) > deg2rad(params_.passing_heading_deg) &&
                        std::abs(ctx_probe.v_m) < params_.passing_lateral_m;
-  const VarianceSet& ctx_set = passing ? params_.variances.passing : narrow ? params_.variances.narrow : params_.variances.mentor;
+  const VarianceSet& ctx_set = passing  ? params_.variances.passing
+                               : narrow ? params_.variances.narrow
+                                        : params_.variances.mentor;
   VarianceSet resume_set = params_.variances.resume;
   if (narrow) resume_set.var_angle = std::max(resume_set.var_angle, params_.variances.narrow.var_angle);
   const BeliefSample ctx = evaluateBelief(robot.p_M, robot.v_mps, h, ctx_set, moving);
@@ -257,7 +259,8 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
   std::string activity;
   if (state == GuideState::kDeviate && !deviations_.empty()) {
     const MeetingPoint& meet = deviations_.back().meet;
-    const auto pred = predictPerson(h, view.known_map, view.structure, params_.prediction_horizon_s, params_.prediction_step_s);
+    const auto pred =
+        predictPerson(h, view.known_map, view.structure, params_.prediction_horizon_s, params_.prediction_step_s);
     Vec2 nearest = pred.front();
     for (const Vec2& q : pred) {
       if ((q - meet.p_M).norm() < (nearest - meet.p_M).norm()) nearest = q;
@@ -293,8 +296,11 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
     events.push_back({t, std::string("guide_") + toString(change->state), change->reason, h.id, "", to_robot.norm()});
   }
   const GuideState now = sm_->state();
-  belief_.push_back({t, now, passing ? "passing" : narrow ? "narrow" : "mentor", ctx, d_mentor, d_resume, classify(d, th),
-                     visible, activity});
+  belief_.push_back({t, now,
+                     passing  ? "passing"
+                     : narrow ? "narrow"
+                              : "mentor",
+                     ctx, d_mentor, d_resume, classify(d, th), visible, activity});
 
   // Commands per state.
   double v = 0.0;
@@ -349,7 +355,8 @@ RobotCommand WaitAndMoveController::control(const WorldView& view, std::vector<S
   return moving_ ? follower_.command(view.robot, params_.nominal_speed_mps) : RobotCommand{0.0, 0.0};
 }
 
-FollowPersonController::FollowPersonController(GuideParams params, navigation::RuleSet rules, int person, double close_m)
+FollowPersonController::FollowPersonController(GuideParams params, navigation::RuleSet rules, int person,
+                                               double close_m)
     : params_(std::move(params)), rules_(std::move(rules)), person_(person), close_m_(close_m) {}
 
 void FollowPersonController::reset(const WorldView& view, const Vec2& goal) {

@@ -15,9 +15,7 @@ namespace {
 
 using nlohmann::json;
 
-bool isTrackPath(const std::string& s) {
-  return s.size() > 4 && s.substr(s.size() - 4) == ".csv";
-}
+bool isTrackPath(const std::string& s) { return s.size() > 4 && s.substr(s.size() - 4) == ".csv"; }
 
 /// Whether the ground-truth phase active at t is committed.
 bool committedAt(const std::vector<PhaseRecord>& tl, double t) {
@@ -40,7 +38,8 @@ void checkFree(const navigation::OccupancyGrid& map, const navigation::Structure
   const navigation::Cell c = map.cellAt(p);
   if (!map.inside(c) || map.blocked(c) || s.clearance(map, p) < radius) {
     std::ostringstream got;
-    got << "(" << p.x() << ", " << p.y() << ")" << (!map.inside(c) ? " outside the map" : " in or too close to an obstacle");
+    got << "(" << p.x() << ", " << p.y() << ")"
+        << (!map.inside(c) ? " outside the map" : " in or too close to an obstacle");
     std::ostringstream want;
     want << "a free point with " << radius << " m clearance";
     throw InputError(InputIssue{{map.name, 0, 0}, key, want.str(), got.str()});
@@ -94,7 +93,8 @@ GuideMetrics computeGuideMetrics(const GuideRun& run, const GuideParams& p, doub
     for (std::size_t k = 0; k < std::min(R.size(), H.size()); ++k) {
       if (R[k].t_s < ph.t_s) continue;
       // Re-engaged needs both: inside the belief and in line of sight (the robot must see it).
-      const double d = H[k].active && navigation::lineOfSight(map, R[k].p_M, H[k].p_M) ? mentorDistance(R[k], H[k], p) : 1e9;
+      const double d =
+          H[k].active && navigation::lineOfSight(map, R[k].p_M, H[k].p_M) ? mentorDistance(R[k], H[k], p) : 1e9;
       if (!away) {
         away = d >= th_out;
         continue;
@@ -147,8 +147,13 @@ json orNull(int v) { return v < 0 ? json(nullptr) : json(v); }
 json trajectoryJson(const std::vector<navigation::TrajectorySample>& tr) {
   json a = json::array();
   for (const auto& s : tr) {
-    a.push_back({{"t", s.t_s}, {"x", s.p_M.x()}, {"y", s.p_M.y()}, {"vx", s.v_M.x()}, {"vy", s.v_M.y()},
-                 {"heading", s.heading_rad}, {"active", s.active}});
+    a.push_back({{"t", s.t_s},
+                 {"x", s.p_M.x()},
+                 {"y", s.p_M.y()},
+                 {"vx", s.v_M.x()},
+                 {"vy", s.v_M.y()},
+                 {"heading", s.heading_rad},
+                 {"active", s.active}});
   }
   return a;
 }
@@ -236,7 +241,8 @@ GuideRun runGuide(const GuideScenario& sc, ControllerKind kind, std::uint64_t se
     navigation::PersonState s0 = b->initialState(sc.from_M, theta);
     // A wall behind the start: place the person at the nearest free spot the robot can see.
     const auto placeable = [&](const Vec2& q) {
-      return sim.structure().clearance(sim.knownMap(), q) >= 0.4 && navigation::lineOfSight(sim.knownMap(), sc.from_M, q);
+      return sim.structure().clearance(sim.knownMap(), q) >= 0.4 &&
+             navigation::lineOfSight(sim.knownMap(), sc.from_M, q);
     };
     if (!placeable(s0.p_M)) {
       const Vec2 f(std::cos(theta), std::sin(theta));
@@ -322,7 +328,8 @@ std::string guideRunJson(const GuideRun& run, bool pretty) {
   json devs = json::array();
   for (const auto& d : run.deviation_records) {
     json pts = json::array();
-    for (std::size_t i = 0; i < d.plan.points_M.size(); ++i) pts.push_back({{"name", d.plan.names[i]}, {"p", vec(d.plan.points_M[i])}});
+    for (std::size_t i = 0; i < d.plan.points_M.size(); ++i)
+      pts.push_back({{"name", d.plan.names[i]}, {"p", vec(d.plan.points_M[i])}});
     json path = json::array();
     for (const Vec2& q : d.path_M) path.push_back(vec(q));
     devs.push_back({{"t", d.t_s},
@@ -366,7 +373,8 @@ std::string guideRunSvg(const GuideRun& run, const navigation::OccupancyGrid& ma
     hi = hi.cwiseMax(p);
   };
   for (const auto& s : run.sim.robot) grow(s.p_M);
-  for (const auto& tr : run.sim.people) for (const auto& s : tr) grow(s.p_M);
+  for (const auto& tr : run.sim.people)
+    for (const auto& s : tr) grow(s.p_M);
   for (const Vec2& q : run.route_M) grow(q);
   lo -= Vec2::Constant(3.0);
   hi += Vec2::Constant(3.0);
@@ -377,8 +385,8 @@ std::string guideRunSvg(const GuideRun& run, const navigation::OccupancyGrid& ma
   const auto Y = [&](double y) { return (hi.y() - y) * scale; };
   std::ostringstream o;
   o.precision(5);
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << Hh << "\" viewBox=\"0 0 " << W << " "
-    << Hh << "\">\n<title>manava guide: " << toString(run.kind) << ", person " << run.person << "</title>\n"
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << Hh << "\" viewBox=\"0 0 " << W
+    << " " << Hh << "\">\n<title>manava guide: " << toString(run.kind) << ", person " << run.person << "</title>\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g fill=\"#444\">\n";
   const navigation::Cell c0 = map.cellAt(lo);
   const navigation::Cell c1 = map.cellAt(hi);
@@ -421,8 +429,8 @@ std::string guideRunSvg(const GuideRun& run, const navigation::OccupancyGrid& ma
       << "\" width=\"10\" height=\"10\" fill=\"purple\"/>\n";
     for (std::size_t i = 0; i < d.plan.points_M.size(); ++i) {
       const Vec2& q = d.plan.points_M[i];
-      o << "<circle cx=\"" << X(q.x()) << "\" cy=\"" << Y(q.y()) << "\" r=\"4\" fill=\"#2a2\"/><text x=\"" << X(q.x()) + 5
-        << "\" y=\"" << Y(q.y()) - 5 << "\" font-size=\"11\">" << d.plan.names[i] << "</text>\n";
+      o << "<circle cx=\"" << X(q.x()) << "\" cy=\"" << Y(q.y()) << "\" r=\"4\" fill=\"#2a2\"/><text x=\""
+        << X(q.x()) + 5 << "\" y=\"" << Y(q.y()) - 5 << "\" font-size=\"11\">" << d.plan.names[i] << "</text>\n";
     }
   }
   poly(rp, "stroke=\"#1f5fbf\" stroke-width=\"2.5\"");
@@ -533,7 +541,10 @@ std::string suiteJson(const std::vector<SuiteRow>& rows, const std::vector<Suite
   json j;
   json rs = json::array();
   for (const SuiteRow& r : rows) {
-    rs.push_back({{"behaviour", r.behaviour}, {"seed", r.seed}, {"controller", toString(r.kind)}, {"metrics", metricsJson(r.metrics)}});
+    rs.push_back({{"behaviour", r.behaviour},
+                  {"seed", r.seed},
+                  {"controller", toString(r.kind)},
+                  {"metrics", metricsJson(r.metrics)}});
   }
   json ss = json::array();
   for (const SuiteSummary& s : summary) {
@@ -576,10 +587,11 @@ std::string suiteMarkdown(const std::vector<SuiteSummary>& summary) {
     return s.str();
   };
   for (const SuiteSummary& s : summary) {
-    o << "| " << toString(s.kind) << " | " << s.runs << " | " << s.deviations << " | " << s.unnecessary_deviations << " | "
-      << s.waits << " | " << s.reengaged << " / " << s.leave_episodes << " | " << num(s.mean_time_to_reengage_s) << " | "
-      << num(s.mean_meeting_point_error_m) << " | " << s.goal_with_person << " / " << s.goal_with_person_possible << " | "
-      << num(s.mean_time_ratio) << " | " << s.broke_off_leave_for_good << " / " << s.leave_for_good_runs << " |\n";
+    o << "| " << toString(s.kind) << " | " << s.runs << " | " << s.deviations << " | " << s.unnecessary_deviations
+      << " | " << s.waits << " | " << s.reengaged << " / " << s.leave_episodes << " | "
+      << num(s.mean_time_to_reengage_s) << " | " << num(s.mean_meeting_point_error_m) << " | " << s.goal_with_person
+      << " / " << s.goal_with_person_possible << " | " << num(s.mean_time_ratio) << " | " << s.broke_off_leave_for_good
+      << " / " << s.leave_for_good_runs << " |\n";
   }
   return o.str();
 }

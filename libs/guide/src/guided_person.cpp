@@ -12,13 +12,16 @@ namespace {
 using Mode = PersonPhase::Mode;
 using Place = PersonPhase::Place;
 
-Vec2 rot(double a, const Vec2& v) { return {std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y()}; }
+Vec2 rot(double a, const Vec2& v) {
+  return {std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y()};
+}
 
 const Vec2 kBehind(-1.3, 0.0);
 const Vec2 kRight(-0.1, -0.9);
 const Vec2 kLeft(-0.1, 0.9);
 
-PersonPhase keep(std::string name, Vec2 offset, double blend, double duration, bool committed = true, double speed = 1.3) {
+PersonPhase keep(std::string name, Vec2 offset, double blend, double duration, bool committed = true,
+                 double speed = 1.3) {
   PersonPhase p;
   p.mode = Mode::kKeepOffset;
   p.name = std::move(name);
@@ -69,7 +72,8 @@ std::vector<PersonPhase> program(const std::string& name, Rng* r) {
             keep("catch_up", kBehind, 0, 1e9, true, 1.3)};
   }
   if (name == "stop") {
-    return {keep("follow", kBehind, 0, t0), dwell("stop_look", pick(7.0, 5.0, 10.0), true), keep("catch_up", kBehind, 0, 1e9)};
+    return {keep("follow", kBehind, 0, t0), dwell("stop_look", pick(7.0, 5.0, 10.0), true),
+            keep("catch_up", kBehind, 0, 1e9)};
   }
   if (name == "leave") {
     return {keep("follow", kBehind, 0, t0), go("leave_to_place", Place::kPointOfInterest, pick(1.0, 0.8, 1.2)),
@@ -116,9 +120,9 @@ std::vector<PersonPhase> program(const std::string& name, Rng* r) {
 }  // namespace
 
 const std::vector<std::string>& behaviourNames() {
-  static const std::vector<std::string> names = {"follow", "accompany", "side_switch", "follow_to_accompany",
-                                                 "speed_change", "lag", "stop", "rejoin_behind",
-                                                 "leave", "disappear", "leave_for_good", "random"};
+  static const std::vector<std::string> names = {"follow",       "accompany", "side_switch",    "follow_to_accompany",
+                                                 "speed_change", "lag",       "stop",           "rejoin_behind",
+                                                 "leave",        "disappear", "leave_for_good", "random"};
   return names;
 }
 
@@ -335,7 +339,8 @@ void GuidedPerson::step(const navigation::WorldView& view, navigation::PersonSta
       moveToward(view, self, v);
       if (self.v_M.norm() < 0.2) {
         // Standing beside or behind the robot: turn toward the robot's direction of travel.
-        self.facing_rad = wrapAngle(self.facing_rad + std::clamp(wrapAngle(view.robot.theta_rad - self.facing_rad), -0.15, 0.15));
+        self.facing_rad =
+            wrapAngle(self.facing_rad + std::clamp(wrapAngle(view.robot.theta_rad - self.facing_rad), -0.15, 0.15));
       }
       break;
     }

@@ -10,7 +10,9 @@
 namespace manava::guide {
 namespace {
 
-Vec2 rot(double a, const Vec2& v) { return {std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y()}; }
+Vec2 rot(double a, const Vec2& v) {
+  return {std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y()};
+}
 Vec2 local(const Vec2& origin, double heading, const Vec2& q) { return rot(-heading, q - origin); }
 
 double segmentPointDistance(const Vec2& a, const Vec2& b, const Vec2& p) {
@@ -44,8 +46,8 @@ std::vector<Vec2> predictPerson(const navigation::PersonState& person, const nav
 
 MeetingPoint predictMeetingPoint(const navigation::PersonState& person, const Vec2& robot_M, double robot_speed,
                                  navigation::GridSearch& search, const GuideParams& params, double robot_radius) {
-  const std::vector<Vec2> h = predictPerson(person, search.grid(), search.structure(), params.prediction_horizon_s,
-                                            params.prediction_step_s);
+  const std::vector<Vec2> h =
+      predictPerson(person, search.grid(), search.structure(), params.prediction_horizon_s, params.prediction_step_s);
   MeetingPoint m;
   m.heading_rad = person.heading(params.moving_mps);
   for (std::size_t k = 0; k < h.size(); ++k) {
@@ -122,7 +124,9 @@ DeviationPlan deviationPoints(const Vec2& robot, const MeetingPoint& meet, const
   const Vec2 gl = local(meet.p_M, h, ig);
   plan.robot_region = regionOf(meet.p_M, h, robot);
   plan.goal_region = regionOf(meet.p_M, h, ig);
-  const auto sideOf = [](const Vec2& l, int fallback) { return std::abs(l.y()) < 0.3 ? fallback : (l.y() > 0 ? 1 : -1); };
+  const auto sideOf = [](const Vec2& l, int fallback) {
+    return std::abs(l.y()) < 0.3 ? fallback : (l.y() > 0 ? 1 : -1);
+  };
   const int robot_side = sideOf(rl, 1);
   const double goal_angle = std::abs(std::atan2(gl.y(), gl.x()));
   const bool goal_straight_ahead = goal_angle < deg2rad(30.0);
@@ -135,7 +139,9 @@ DeviationPlan deviationPoints(const Vec2& robot, const MeetingPoint& meet, const
   const Vec2 p0 = world({prm.front_offset_m, 0.0});
   const Vec2 p1 = world({prm.side_ahead_m, prm.side_offset_m});
   const Vec2 p2 = world({prm.side_ahead_m, -prm.side_offset_m});
-  const auto sidePoint = [&](int side) { return side > 0 ? std::pair{std::string("P1"), p1} : std::pair{std::string("P2"), p2}; };
+  const auto sidePoint = [&](int side) {
+    return side > 0 ? std::pair{std::string("P1"), p1} : std::pair{std::string("P2"), p2};
+  };
 
   std::vector<std::pair<std::string, Vec2>> seq;
   if (plan.goal_side == robot_side) {
@@ -154,7 +160,8 @@ DeviationPlan deviationPoints(const Vec2& robot, const MeetingPoint& meet, const
   // The exit point P3: from the goal-side point toward P_IG.
   const Vec2 gs = seq.back().second;
   const Vec2 to_ig = ig - gs;
-  if (to_ig.norm() > 0.5) seq.emplace_back("P3", gs + std::min(prm.exit_offset_m, 0.8 * to_ig.norm()) * to_ig.normalized());
+  if (to_ig.norm() > 0.5)
+    seq.emplace_back("P3", gs + std::min(prm.exit_offset_m, 0.8 * to_ig.norm()) * to_ig.normalized());
 
   for (auto& [name, p] : seq) {
     Vec2 q = p;
@@ -188,7 +195,8 @@ namespace {
 
 double basis(const std::vector<double>& U, int i, int p, double u) {
   if (p == 0) {
-    const bool last = u >= U.back() && U[static_cast<std::size_t>(i + 1)] == U.back() && U[static_cast<std::size_t>(i)] < U.back();
+    const bool last =
+        u >= U.back() && U[static_cast<std::size_t>(i + 1)] == U.back() && U[static_cast<std::size_t>(i)] < U.back();
     return (U[static_cast<std::size_t>(i)] <= u && u < U[static_cast<std::size_t>(i + 1)]) || last ? 1.0 : 0.0;
   }
   double a = 0.0;
@@ -204,7 +212,8 @@ double basis(const std::vector<double>& U, int i, int p, double u) {
 
 ClampedBSpline::ClampedBSpline(const std::vector<Vec2>& q, const Vec2& start_dir, const Vec2& end_dir) {
   if (q.size() < 2) throw std::invalid_argument("ClampedBSpline: need at least 2 points");
-  if (start_dir.norm() < 1e-9 || end_dir.norm() < 1e-9) throw std::invalid_argument("ClampedBSpline: zero end direction");
+  if (start_dir.norm() < 1e-9 || end_dir.norm() < 1e-9)
+    throw std::invalid_argument("ClampedBSpline: zero end direction");
   const int n = static_cast<int>(q.size()) - 1;
   std::vector<double> ubar(q.size(), 0.0);
   for (int k = 1; k <= n; ++k) {
@@ -252,7 +261,8 @@ ClampedBSpline::ClampedBSpline(const std::vector<Vec2>& q, const Vec2& start_dir
 Vec2 ClampedBSpline::position(double u) const {
   u = std::clamp(u, 0.0, 1.0);
   Vec2 p = Vec2::Zero();
-  for (int i = 0; i < static_cast<int>(ctrl_.size()); ++i) p += basis(knots_, i, 3, u) * ctrl_[static_cast<std::size_t>(i)];
+  for (int i = 0; i < static_cast<int>(ctrl_.size()); ++i)
+    p += basis(knots_, i, 3, u) * ctrl_[static_cast<std::size_t>(i)];
   return p;
 }
 
@@ -262,7 +272,8 @@ Vec2 ClampedBSpline::derivative(double u) const {
   for (int i = 0; i + 1 < static_cast<int>(ctrl_.size()); ++i) {
     const double den = knots_[static_cast<std::size_t>(i + 4)] - knots_[static_cast<std::size_t>(i + 1)];
     if (den <= 0) continue;
-    d += basis(knots_, i + 1, 2, u) * 3.0 / den * (ctrl_[static_cast<std::size_t>(i + 1)] - ctrl_[static_cast<std::size_t>(i)]);
+    d += basis(knots_, i + 1, 2, u) * 3.0 / den *
+         (ctrl_[static_cast<std::size_t>(i + 1)] - ctrl_[static_cast<std::size_t>(i)]);
   }
   return d;
 }

@@ -8,11 +8,11 @@
 namespace manava::guide {
 namespace {
 
-constexpr std::array<const char*, kGuideStateCount> kStateNames = {"guide", "slow", "wait", "deviate",
-                                                                    "search", "break", "done"};
+constexpr std::array<const char*, kGuideStateCount> kStateNames = {"guide",  "slow",  "wait", "deviate",
+                                                                   "search", "break", "done"};
 constexpr std::array<const char*, kTriggerCount> kTriggerNames = {
-    "always",     "in_keep_band", "in_slow_band", "belief_stop",   "resume_ok",  "leave_taking", "person_lost",
-    "person_seen", "reengaged",   "suspending",   "at_last_seen",  "disengaged", "goal_reached"};
+    "always",      "in_keep_band", "in_slow_band", "belief_stop",  "resume_ok",  "leave_taking", "person_lost",
+    "person_seen", "reengaged",    "suspending",   "at_last_seen", "disengaged", "goal_reached"};
 
 std::string joined(const auto& names) {
   std::string s;
@@ -89,9 +89,10 @@ GuideParams guideParamsFromYaml(const YamlValue& doc) {
     p.thresholds.passing_mass = readMass(t.at("passing_mass"));
     p.thresholds.meeting_mass = readMass(t.at("meeting_mass"));
     if (!(p.thresholds.keep_mass < p.thresholds.wait_mass && p.thresholds.wait_mass <= p.thresholds.deviate_mass)) {
-      t.at("wait_mass").fail("keep_mass < wait_mass <= deviate_mass",
-                             std::to_string(p.thresholds.keep_mass) + ", " + std::to_string(p.thresholds.wait_mass) +
-                                 ", " + std::to_string(p.thresholds.deviate_mass));
+      t.at("wait_mass")
+          .fail("keep_mass < wait_mass <= deviate_mass", std::to_string(p.thresholds.keep_mass) + ", " +
+                                                             std::to_string(p.thresholds.wait_mass) + ", " +
+                                                             std::to_string(p.thresholds.deviate_mass));
     }
   }
   {
@@ -161,8 +162,8 @@ GuideParams guideParamsFromYaml(const YamlValue& doc) {
     p.transitions.push_back(t);
   }
   issues.throwIfAny();
-  for (GuideState s : {GuideState::kGuide, GuideState::kSlow, GuideState::kWait, GuideState::kDeviate,
-                       GuideState::kSearch}) {
+  for (GuideState s :
+       {GuideState::kGuide, GuideState::kSlow, GuideState::kWait, GuideState::kDeviate, GuideState::kSearch}) {
     const bool out = std::any_of(p.transitions.begin(), p.transitions.end(),
                                  [&](const Transition& t) { return t.from == s && t.to != s; });
     if (!out) list.fail(std::string("a transition out of state '") + toString(s) + "'", "none");

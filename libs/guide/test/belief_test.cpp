@@ -1,10 +1,10 @@
 // Belief about joint commitment: hand-computed Mahalanobis distances, χ² thresholds, the
 // person-frame convention and the thesis's sign pitfall (spec ch06 §11.3–§11.4).
+#include "manava/guide/belief.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "manava/guide/belief.h"
 
 namespace manava::guide {
 namespace {

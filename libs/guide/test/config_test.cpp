@@ -48,7 +48,8 @@ TEST(GuideParams, BundledFileHasTheThesisVarianceSets) {
   EXPECT_NEAR(p.variances.passing.var_angle, 5 * kPi / 6, 1e-6);
   EXPECT_NEAR(p.thresholds.deviate(), 3.357, 1e-3);
   // Every non-final state has a way out; the table names the states of the issue.
-  for (GuideState s : {GuideState::kGuide, GuideState::kSlow, GuideState::kWait, GuideState::kDeviate, GuideState::kSearch}) {
+  for (GuideState s :
+       {GuideState::kGuide, GuideState::kSlow, GuideState::kWait, GuideState::kDeviate, GuideState::kSearch}) {
     EXPECT_FALSE(p.from(s).empty()) << toString(s);
   }
 }
@@ -71,7 +72,8 @@ TEST(GuideParams, UnknownTriggerIsRejected) {
 }
 
 TEST(GuideParams, BadNumbersAreRejectedWithTheirKey) {
-  EXPECT_THAT(errorOf(edited("var_x: 3.5, var_y: 1.75, var_angle: 2.0943951", "var_x: -3.5, var_y: 1.75, var_angle: 2.0943951")),
+  EXPECT_THAT(errorOf(edited("var_x: 3.5, var_y: 1.75, var_angle: 2.0943951",
+                             "var_x: -3.5, var_y: 1.75, var_angle: 2.0943951")),
               HasSubstr("var_x"));
   EXPECT_THAT(errorOf(edited("keep_mass: 0.35", "keep_mass: 1.35")), HasSubstr("keep_mass"));
   EXPECT_THAT(errorOf(edited("keep_mass: 0.35", "keep_mass: 0.48")), HasSubstr("keep_mass < wait_mass"));
@@ -94,9 +96,7 @@ TEST(GuideParams, StateWithoutAWayOutIsRejected) {
   EXPECT_THAT(errorOf(text), HasSubstr("transition out of state 'search'"));
 }
 
-TEST(GuideParams, MissingFileIsAnInputError) {
-  EXPECT_THROW(loadGuideParams("/nonexistent/guide.yaml"), InputError);
-}
+TEST(GuideParams, MissingFileIsAnInputError) { EXPECT_THROW(loadGuideParams("/nonexistent/guide.yaml"), InputError); }
 
 GuideParams tiny() {
   GuideParams p;

@@ -1,10 +1,11 @@
 // Re-engagement geometry: meeting-point prediction, intermediate goal, the region decision tree,
 // the clamped B-spline and the activity classification (spec ch06 §11.5–§11.9).
+#include "manava/guide/reengage.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "manava/guide/reengage.h"
 #include "manava/navigation/simulator.h"
 #include "manava/navigation/structure.h"
 
@@ -143,7 +144,8 @@ TEST(ClampedBSpline, InterpolatesAndHonoursBothEndDirections) {
   // Chord-length parameters.
   std::vector<double> u{0.0};
   for (std::size_t i = 1; i < pts.size(); ++i) u.push_back(u.back() + (pts[i] - pts[i - 1]).norm());
-  for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_NEAR((s.position(u[i] / u.back()) - pts[i]).norm(), 0.0, 1e-9) << i;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    EXPECT_NEAR((s.position(u[i] / u.back()) - pts[i]).norm(), 0.0, 1e-9) << i;
   const Vec2 t0 = s.derivative(0.0);
   const Vec2 t1 = s.derivative(1.0);
   EXPECT_NEAR(t0.normalized().dot(d0.normalized()), 1.0, 1e-9);

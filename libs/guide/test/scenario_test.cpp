@@ -86,7 +86,8 @@ TEST(Guide, LaggingPersonSlowsThenWaitsThenResumes) {
   SCOPED_TRACE(describe(r));
   EXPECT_TRUE(inOrder(r, {GuideState::kGuide, GuideState::kSlow, GuideState::kWait, GuideState::kGuide}));
   // While waiting the robot stands still.
-  const auto w = std::find_if(r.states.begin(), r.states.end(), [](const auto& s) { return s.state == GuideState::kWait; });
+  const auto w =
+      std::find_if(r.states.begin(), r.states.end(), [](const auto& s) { return s.state == GuideState::kWait; });
   ASSERT_NE(w, r.states.end());
   const double t_wait = w->t_s;
   const double t_resume = std::next(w)->t_s;
@@ -240,7 +241,8 @@ TEST(GuideInput, RecordedTrackIsReplayedWithoutGroundTruth) {
       }
       left -= l;
     }
-    text += std::to_string(k) + "," + std::to_string(t) + ",7," + std::to_string(p.x()) + "," + std::to_string(p.y()) + "\n";
+    text += std::to_string(k) + "," + std::to_string(t) + ",7," + std::to_string(p.x()) + "," + std::to_string(p.y()) +
+            "\n";
   }
 
   writeFileAtomic(csv, text);

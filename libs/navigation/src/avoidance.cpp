@@ -85,7 +85,8 @@ std::vector<Vec2> SocialPlanner::avoidanceMilestones(const Conflict& c, const st
   };
   const double want = extentAlong(n) + R.robot.radius_m + R.pass_margin_m;
   const Vec2 n_M = toWorld(Vec2::Zero(), hh, n);
-  const double room = lateralRoom(hp, std::atan2(n_M.y(), n_M.x()) - kPi / 2, 1.0) - R.robot.radius_m - R.robot.margin_m;
+  const double room =
+      lateralRoom(hp, std::atan2(n_M.y(), n_M.x()) - kPi / 2, 1.0) - R.robot.radius_m - R.robot.margin_m;
   const double off = std::max(std::min(want, room), h.radius_m + R.robot.radius_m + 0.05);
   // Before / beside / after points along u, reached at times given by the relative speed.
   const double a = std::max(personal.front_m, 1.0);

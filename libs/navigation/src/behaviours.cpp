@@ -63,7 +63,8 @@ void SocialForceBehaviour::step(const WorldView& view, PersonState& self, Rng& r
     auto at = [&](int x, int y) { return static_cast<double>(d[static_cast<std::size_t>(g.index({x, y}))]); };
     const double dist = at(c.x, c.y);
     const Vec2 grad(at(c.x + 1, c.y) - at(c.x - 1, c.y), at(c.x, c.y + 1) - at(c.x, c.y - 1));
-    if (grad.norm() > 1e-9 && dist < 1.5) f += P.wall_strength * std::exp((self.radius_m - dist) / P.wall_range_m) * grad.normalized();
+    if (grad.norm() > 1e-9 && dist < 1.5)
+      f += P.wall_strength * std::exp((self.radius_m - dist) / P.wall_range_m) * grad.normalized();
   }
   f += Vec2(rng.normal(0.0, P.noise_mps2), rng.normal(0.0, P.noise_mps2));
   Vec2 v = self.v_M + view.dt_s * f;

@@ -128,7 +128,11 @@ RobotCommand NavigationController::control(const WorldView& view, std::vector<Si
       const std::vector<PersonState> people = visiblePeople(view);
       const Conflict c = planner_->firstConflict(remainingPath(view), people);
       if (c.kind != Conflict::Kind::kNone || waiting_) {
-        const char* why = c.kind == Conflict::Kind::kNone ? "wait" : (c.group ? "group" : c.kind == Conflict::Kind::kPersonalSpace ? "personal_space" : "wrong_side");
+        const char* why = c.kind == Conflict::Kind::kNone
+                              ? "wait"
+                              : (c.group                                    ? "group"
+                                 : c.kind == Conflict::Kind::kPersonalSpace ? "personal_space"
+                                                                            : "wrong_side");
         replan(view, why, events, true);
       }
     } else if (kind_ == PlannerKind::kReactive && may_replan && reactiveCollisionPredicted(view)) {

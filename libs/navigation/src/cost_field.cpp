@@ -12,7 +12,7 @@ namespace {
 constexpr std::int32_t kStraight = 70;  // one cell
 constexpr std::int32_t kDiagonal = 99;  // √2 cells to 5e-5
 constexpr std::int32_t kUnreached = std::numeric_limits<std::int32_t>::max();
-constexpr std::size_t kRing = 128;      // > kDiagonal: Dial's buckets, exact for integer costs
+constexpr std::size_t kRing = 128;  // > kDiagonal: Dial's buckets, exact for integer costs
 constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
@@ -59,7 +59,8 @@ bool GoalCostField::refreshMask(double inflation_m) {
       mask[i] = grid_.at(static_cast<int>(i)) == CellState::kFree && dist[i] >= infl && !static_blocked_[i];
     }
   }
-  const bool comparable = structure_.revision != 0 && have_mask_ && inflation_m == inflation_m_ && goal_idx_ >= 0 && mask_.size() == n;
+  const bool comparable =
+      structure_.revision != 0 && have_mask_ && inflation_m == inflation_m_ && goal_idx_ >= 0 && mask_.size() == n;
   if (comparable) {
     if (dirty_.size() != n) dirty_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -90,7 +91,7 @@ bool GoalCostField::build(int goal_idx, const Deadline& dl) {
   goal_idx_ = -1;
   const int w = grid_.width();
   const int off[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
-  const int off_x[8] = {0, 0, 0, 0, 1, 1, -1, -1};       // orthogonal corner cells of a diagonal move
+  const int off_x[8] = {0, 0, 0, 0, 1, 1, -1, -1};  // orthogonal corner cells of a diagonal move
   const int off_y[8] = {0, 0, 0, 0, w, -w, w, -w};
   const std::int32_t step[8] = {kStraight, kStraight, kStraight, kStraight, kDiagonal, kDiagonal, kDiagonal, kDiagonal};
   std::uint8_t* m = mask_.data();
@@ -146,7 +147,8 @@ bool GoalCostField::descend(int from, std::vector<int>& cells) const {
     if (any_dirty_) {
       if (dirty_[static_cast<std::size_t>(v)]) return false;
       const int dx = v % w - u % w, dy = v / w - u / w;
-      if (dx != 0 && dy != 0 && (dirty_[static_cast<std::size_t>(u + dx)] || dirty_[static_cast<std::size_t>(u + dy * w)])) {
+      if (dx != 0 && dy != 0 &&
+          (dirty_[static_cast<std::size_t>(u + dx)] || dirty_[static_cast<std::size_t>(u + dy * w)])) {
         return false;
       }
     }

@@ -24,9 +24,7 @@ Cell OccupancyGrid::cellAt(const Vec2& p_M) const {
   return {static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y()))};
 }
 
-Vec2 OccupancyGrid::centre(Cell c) const {
-  return origin_ + resolution_ * Vec2(c.x + 0.5, c.y + 0.5);
-}
+Vec2 OccupancyGrid::centre(Cell c) const { return origin_ + resolution_ * Vec2(c.x + 0.5, c.y + 0.5); }
 
 void OccupancyGrid::fillDisc(const Vec2& centre_M, double radius_m, CellState state) {
   const Cell lo = cellAt(centre_M - Vec2::Constant(radius_m));
@@ -75,7 +73,9 @@ struct PgmReader {
     skipSpace();
     const std::size_t start = pos;
     while (pos < s.size() && std::isdigit(static_cast<unsigned char>(s[pos]))) ++pos;
-    if (start == pos) fail(std::string("a decimal integer (") + what + ")", pos < s.size() ? "'" + s.substr(pos, 1) + "'" : "end of file");
+    if (start == pos)
+      fail(std::string("a decimal integer (") + what + ")",
+           pos < s.size() ? "'" + s.substr(pos, 1) + "'" : "end of file");
     return std::stoi(s.substr(start, std::min<std::size_t>(pos - start, 9)));
   }
 };
@@ -93,13 +93,16 @@ PgmImage parsePgm(const std::string& bytes, const std::string& name) {
   img.width = r.number("width");
   img.height = r.number("height");
   img.maxval = r.number("maxval");
-  if (img.width <= 0 || img.height <= 0) r.fail("a positive width and height", std::to_string(img.width) + "x" + std::to_string(img.height));
+  if (img.width <= 0 || img.height <= 0)
+    r.fail("a positive width and height", std::to_string(img.width) + "x" + std::to_string(img.height));
   if (img.maxval <= 0 || img.maxval > 255) r.fail("maxval in 1..255 (8-bit grey)", std::to_string(img.maxval));
   const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
   img.pixels.resize(n);
   if (binary) {
     ++r.pos;  // exactly one whitespace byte separates the header from the raster
-    if (bytes.size() < r.pos + n) r.fail(std::to_string(n) + " bytes of pixel data", std::to_string(bytes.size() - std::min(bytes.size(), r.pos)) + " bytes");
+    if (bytes.size() < r.pos + n)
+      r.fail(std::to_string(n) + " bytes of pixel data",
+             std::to_string(bytes.size() - std::min(bytes.size(), r.pos)) + " bytes");
     for (std::size_t i = 0; i < n; ++i) img.pixels[i] = static_cast<std::uint8_t>(bytes[r.pos + i]);
   } else {
     for (std::size_t i = 0; i < n; ++i) {
@@ -123,9 +126,13 @@ OccupancyGrid loadRosMap(const std::filesystem::path& yaml_path) {
   const double fre = doc.at("free_thresh").asDouble();
   if (doc.has("mode")) doc.at("mode").asEnum({"trinary", "scale", "raw"});
   if (negate != 0 && negate != 1) issues.add(doc.at("negate").issue("0 or 1", doc.at("negate").describe()));
-  if (occ <= 0.0 || occ > 1.0) issues.add(doc.at("occupied_thresh").issue("a number in (0, 1]", doc.at("occupied_thresh").describe()));
-  if (fre < 0.0 || fre >= occ) issues.add(doc.at("free_thresh").issue("a number in [0, occupied_thresh)", doc.at("free_thresh").describe()));
-  if (std::abs(origin[2]) > 1e-9) issues.add(doc.at("origin").issue("an origin yaw of 0 (rotated maps are not supported)", std::to_string(origin[2])));
+  if (occ <= 0.0 || occ > 1.0)
+    issues.add(doc.at("occupied_thresh").issue("a number in (0, 1]", doc.at("occupied_thresh").describe()));
+  if (fre < 0.0 || fre >= occ)
+    issues.add(doc.at("free_thresh").issue("a number in [0, occupied_thresh)", doc.at("free_thresh").describe()));
+  if (std::abs(origin[2]) > 1e-9)
+    issues.add(
+        doc.at("origin").issue("an origin yaw of 0 (rotated maps are not supported)", std::to_string(origin[2])));
   issues.throwIfAny();
 
   std::filesystem::path img_path = image.asString();
@@ -162,7 +169,8 @@ void writeRosMap(const OccupancyGrid& grid, const std::filesystem::path& yaml_pa
   writeFileAtomic(img, pgm);
   std::ostringstream y;
   y << "image: " << img.filename().string() << "\nresolution: " << grid.resolution() << "\norigin: ["
-    << grid.origin().x() << ", " << grid.origin().y() << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    << grid.origin().x() << ", " << grid.origin().y()
+    << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
   writeFileAtomic(yaml_path, y.str());
 }
 

@@ -22,8 +22,7 @@ double polylineLength(const std::vector<Vec2>& p) {
   return l;
 }
 
-GridSearch::GridSearch(const OccupancyGrid& grid, const Structure& structure)
-    : grid_(grid), structure_(structure) {
+GridSearch::GridSearch(const OccupancyGrid& grid, const Structure& structure) : grid_(grid), structure_(structure) {
   g_.resize(grid.size());
   parent_.resize(grid.size());
   stamp_.assign(grid.size(), 0);
@@ -131,7 +130,8 @@ SearchResult GridSearch::search(const SearchRequest& req) {
     out.status = SearchStatus::kNoPath;
     return out;
   }
-  for (int i = ti; i >= 0; i = parent_[static_cast<std::size_t>(i)]) out.path_M.push_back(grid_.centre(grid_.cellOf(i)));
+  for (int i = ti; i >= 0; i = parent_[static_cast<std::size_t>(i)])
+    out.path_M.push_back(grid_.centre(grid_.cellOf(i)));
   std::reverse(out.path_M.begin(), out.path_M.end());
   out.path_M.front() = req.start_M;
   out.path_M.back() = req.goal_M;

@@ -153,8 +153,10 @@ int countCollisions(const MetricsContext& c, const SimResult& run, const std::ve
     if (contact && !in_contact) {
       ++count;
       // A wall contact is always the robot's doing; a person contact is when it was closing in.
-      if (!person_contact || robot_closing) ++m.collisions_robot_caused;
-      else ++m.collisions_person_caused;
+      if (!person_contact || robot_closing)
+        ++m.collisions_robot_caused;
+      else
+        ++m.collisions_person_caused;
     }
     in_contact = contact;
   }
@@ -226,7 +228,8 @@ Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
   // S.1 compliance: where the robot crossed narrow IBLs, in which half.
   std::vector<Vec2> rp;
   for (const auto& s : robot) rp.push_back(s.p_M);
-  const std::vector<Crossing> crossed = detail::extractCrossings(c.map, c.structure, detail::densify(rp, 0.5 * c.map.resolution()));
+  const std::vector<Crossing> crossed =
+      detail::extractCrossings(c.map, c.structure, detail::densify(rp, 0.5 * c.map.resolution()));
   int right = 0;
   for (const Crossing& x : crossed) {
     const Ibl& l = c.structure.ibls[static_cast<std::size_t>(x.ibl)];
@@ -261,18 +264,36 @@ Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
 
 namespace manava::navigation {
 std::vector<std::pair<std::string, double>> metricFields(const Metrics& m) {
-  return {{"success", m.success ? 1.0 : 0.0}, {"collisions", m.collisions}, {"time_to_goal_s", m.time_to_goal_s},
-          {"path_length_m", m.path_length_m}, {"shortest_length_m", m.shortest_length_m}, {"path_ratio", m.path_ratio},
-          {"min_person_distance_m", m.min_person_distance_m}, {"mean_person_distance_m", m.mean_person_distance_m},
-          {"intimate_time_s", m.intimate_time_s}, {"personal_time_s", m.personal_time_s}, {"social_time_s", m.social_time_s},
-          {"passes", m.passes}, {"correct_side_passes", m.correct_side_passes}, {"min_lateral_pass_m", m.min_lateral_pass_m},
-          {"mean_lateral_pass_m", m.mean_lateral_pass_m}, {"narrow_crossings", m.narrow_crossings},
-          {"right_half_share", m.right_half_share}, {"signalling_distance_m", m.signalling_distance_m},
-          {"surprise_events", m.surprise_events}, {"mean_jerk_mps3", m.mean_jerk_mps3},
-          {"path_irregularity_rad_per_m", m.path_irregularity_rad_per_m}, {"plan_ms", m.plan_ms_mean},
-          {"plan_ms_p95", m.plan_ms_p95}, {"plan_ms_max", m.plan_ms_max}, {"replans", m.replans},
-          {"discomfort_physical", m.discomfort.weighted_physical}, {"discomfort_unexpected", m.discomfort.weighted_unexpected},
-          {"discomfort_unintuitive", m.discomfort.weighted_unintuitive}, {"weighted_discomfort", m.weighted_discomfort},
-          {"collisions_robot_caused", m.collisions_robot_caused}, {"collisions_person_caused", m.collisions_person_caused}};
+  return {{"success", m.success ? 1.0 : 0.0},
+          {"collisions", m.collisions},
+          {"time_to_goal_s", m.time_to_goal_s},
+          {"path_length_m", m.path_length_m},
+          {"shortest_length_m", m.shortest_length_m},
+          {"path_ratio", m.path_ratio},
+          {"min_person_distance_m", m.min_person_distance_m},
+          {"mean_person_distance_m", m.mean_person_distance_m},
+          {"intimate_time_s", m.intimate_time_s},
+          {"personal_time_s", m.personal_time_s},
+          {"social_time_s", m.social_time_s},
+          {"passes", m.passes},
+          {"correct_side_passes", m.correct_side_passes},
+          {"min_lateral_pass_m", m.min_lateral_pass_m},
+          {"mean_lateral_pass_m", m.mean_lateral_pass_m},
+          {"narrow_crossings", m.narrow_crossings},
+          {"right_half_share", m.right_half_share},
+          {"signalling_distance_m", m.signalling_distance_m},
+          {"surprise_events", m.surprise_events},
+          {"mean_jerk_mps3", m.mean_jerk_mps3},
+          {"path_irregularity_rad_per_m", m.path_irregularity_rad_per_m},
+          {"plan_ms", m.plan_ms_mean},
+          {"plan_ms_p95", m.plan_ms_p95},
+          {"plan_ms_max", m.plan_ms_max},
+          {"replans", m.replans},
+          {"discomfort_physical", m.discomfort.weighted_physical},
+          {"discomfort_unexpected", m.discomfort.weighted_unexpected},
+          {"discomfort_unintuitive", m.discomfort.weighted_unintuitive},
+          {"weighted_discomfort", m.weighted_discomfort},
+          {"collisions_robot_caused", m.collisions_robot_caused},
+          {"collisions_person_caused", m.collisions_person_caused}};
 }
 }  // namespace manava::navigation

@@ -107,8 +107,9 @@ std::vector<Crossing> extractCrossings(const OccupancyGrid& g, const Structure& 
 
 namespace {
 CrossingLabel staticLabel(const Ibl& l) {
-  return (l.kind == IblKind::kNarrow || l.kind == IblKind::kDoor || l.kind == IblKind::kCorridor) ? CrossingLabel::kNarrow
-                                                                                                 : CrossingLabel::kWide;
+  return (l.kind == IblKind::kNarrow || l.kind == IblKind::kDoor || l.kind == IblKind::kCorridor)
+             ? CrossingLabel::kNarrow
+             : CrossingLabel::kWide;
 }
 }  // namespace
 
@@ -210,7 +211,8 @@ std::vector<Vec2> assembleMilestones(const GridSearch& search, const std::vector
     // Corners of SP between consecutive milestones (string pulling), so the spline cannot cut walls.
     std::size_t to = from;
     while (to + 1 < sp.size() && arc[to] < keyed[k].first - 1e-9) ++to;
-    std::vector<Vec2> piece(sp.begin() + static_cast<std::ptrdiff_t>(from), sp.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+    std::vector<Vec2> piece(sp.begin() + static_cast<std::ptrdiff_t>(from),
+                            sp.begin() + static_cast<std::ptrdiff_t>(to) + 1);
     if (piece.size() >= 3) {
       piece.front() = out.back();
       piece.back() = keyed[k].second;

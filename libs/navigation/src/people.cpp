@@ -32,7 +32,8 @@ Vec2 Track::positionAt(double t) const {
 Vec2 Track::velocityAt(double t) const {
   if (t_s.size() < 2) return Vec2::Zero();
   auto it = std::upper_bound(t_s.begin(), t_s.end(), t);
-  std::size_t i = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(it - t_s.begin(), 1, static_cast<std::ptrdiff_t>(t_s.size()) - 1));
+  std::size_t i = static_cast<std::size_t>(
+      std::clamp<std::ptrdiff_t>(it - t_s.begin(), 1, static_cast<std::ptrdiff_t>(t_s.size()) - 1));
   return (p[i] - p[i - 1]) / (t_s[i] - t_s[i - 1]);
 }
 
@@ -61,7 +62,8 @@ std::vector<Track> loadTracksCsv(const std::filesystem::path& path) {
       if (k >= 5) fail("5 comma-separated columns", "more");
       char* end = nullptr;
       v[k] = std::strtod(tok.c_str(), &end);
-      if (tok.empty() || *end != '\0' || !std::isfinite(v[k])) fail("a finite number in column " + std::to_string(k + 1), "'" + tok + "'");
+      if (tok.empty() || *end != '\0' || !std::isfinite(v[k]))
+        fail("a finite number in column " + std::to_string(k + 1), "'" + tok + "'");
       ++k;
     }
     if (k != 5) fail("5 comma-separated columns", std::to_string(k));
@@ -141,8 +143,10 @@ std::vector<PersonGroup> extractGroups(const std::vector<PersonState>& people, c
     for (int m : members) {
       const Vec2 q = frame.toLocal(people[static_cast<std::size_t>(m)].p_M, 1e9);  // use facing = mean heading
       far = std::max(far, q.norm());
-      if (q.y() >= 0) left = std::max(left, q.y());
-      else right = std::max(right, -q.y());
+      if (q.y() >= 0)
+        left = std::max(left, q.y());
+      else
+        right = std::max(right, -q.y());
     }
     g.personal = prox.personal.grown(far, far, left, right);
     g.social = prox.social.grown(far, far, left, right);

@@ -27,7 +27,8 @@ std::vector<Track> windowed(const std::filesystem::path& file, double t0, const 
   pl.rotation_rad = rotation;
   pl.time_offset_s = t0;
   const Vec2 c = 0.5 * (lo + hi);
-  const Vec2 rc(std::cos(rotation) * c.x() - std::sin(rotation) * c.y(), std::sin(rotation) * c.x() + std::cos(rotation) * c.y());
+  const Vec2 rc(std::cos(rotation) * c.x() - std::sin(rotation) * c.y(),
+                std::sin(rotation) * c.x() + std::cos(rotation) * c.y());
   pl.offset_M = centre - rc;
   return placeTracks(in, pl);
 }

@@ -55,13 +55,23 @@ RuleSet ruleSetFromYaml(const YamlValue& doc) {
   doc.allowOnly({"traffic_side", "rules", "robot", "proximity", "groups", "structure", "s1_fraction", "s4_clearance_m",
                  "pass_margin_m", "trigger_range_m", "prediction_horizon_s", "max_static_iterations",
                  "max_dynamic_iterations", "weights"});
-  if (auto v = doc.find("traffic_side")) r.traffic = v->asEnum({"right", "left"}) == "right" ? TrafficSide::kRight : TrafficSide::kLeft;
+  if (auto v = doc.find("traffic_side"))
+    r.traffic = v->asEnum({"right", "left"}) == "right" ? TrafficSide::kRight : TrafficSide::kLeft;
   if (auto v = doc.find("rules")) {
     v->allowOnly({"S1", "S2", "S3", "S4", "P1", "P2", "P3", "C1", "C2", "C3"});
-    auto flag = [&](const char* k, bool& b) { if (auto x = v->find(k)) b = x->asBool(); };
-    flag("S1", r.enabled.s1); flag("S2", r.enabled.s2); flag("S3", r.enabled.s3); flag("S4", r.enabled.s4);
-    flag("P1", r.enabled.p1); flag("P2", r.enabled.p2); flag("P3", r.enabled.p3);
-    flag("C1", r.enabled.c1); flag("C2", r.enabled.c2); flag("C3", r.enabled.c3);
+    auto flag = [&](const char* k, bool& b) {
+      if (auto x = v->find(k)) b = x->asBool();
+    };
+    flag("S1", r.enabled.s1);
+    flag("S2", r.enabled.s2);
+    flag("S3", r.enabled.s3);
+    flag("S4", r.enabled.s4);
+    flag("P1", r.enabled.p1);
+    flag("P2", r.enabled.p2);
+    flag("P3", r.enabled.p3);
+    flag("C1", r.enabled.c1);
+    flag("C2", r.enabled.c2);
+    flag("C3", r.enabled.c3);
   }
   if (auto v = doc.find("robot")) {
     v->allowOnly({"radius_m", "margin_m", "nominal_speed_mps", "max_speed_mps", "max_accel_mps2", "max_turn_rate_rps",
@@ -73,7 +83,8 @@ RuleSet ruleSetFromYaml(const YamlValue& doc) {
     readDouble(*v, "max_accel_mps2", r.robot.max_accel_mps2);
     readDouble(*v, "max_turn_rate_rps", r.robot.max_turn_rate_rps);
     readDouble(*v, "max_reverse_speed_mps", r.robot.max_reverse_speed_mps, false);
-    if (r.robot.nominal_speed_mps > r.robot.max_speed_mps) v->at("nominal_speed_mps").fail("a speed <= max_speed_mps", v->at("nominal_speed_mps").describe());
+    if (r.robot.nominal_speed_mps > r.robot.max_speed_mps)
+      v->at("nominal_speed_mps").fail("a speed <= max_speed_mps", v->at("nominal_speed_mps").describe());
   }
   if (auto v = doc.find("proximity")) {
     v->allowOnly({"intimate", "personal", "social", "side_span_deg"});
@@ -104,7 +115,8 @@ RuleSet ruleSetFromYaml(const YamlValue& doc) {
   }
   if (auto v = doc.find("s1_fraction")) {
     r.s1_fraction = v->asDouble();
-    if (r.s1_fraction < 0.5 || r.s1_fraction > 1.0) v->fail("a fraction in [0.5, 1] of the IBL from its left end", v->describe());
+    if (r.s1_fraction < 0.5 || r.s1_fraction > 1.0)
+      v->fail("a fraction in [0.5, 1] of the IBL from its left end", v->describe());
   }
   readDouble(doc, "s4_clearance_m", r.s4_clearance_m);
   readDouble(doc, "pass_margin_m", r.pass_margin_m, false);

@@ -13,7 +13,7 @@ namespace {
 struct Rollout {
   double collision_s = std::numeric_limits<double>::infinity();  ///< first time a gap < contact
   double min_gap_m = std::numeric_limits<double>::infinity();
-  double end_gap_m = std::numeric_limits<double>::infinity();    ///< smallest gap at the last step
+  double end_gap_m = std::numeric_limits<double>::infinity();  ///< smallest gap at the last step
   bool robot_closing = false;  ///< at the first contact the robot itself moves towards that person
   bool hits_wall = false;
 };
@@ -108,8 +108,9 @@ RobotCommand NavigationController::safetyFilter(const WorldView& view, const Rob
     if (ro.hits_wall) continue;
     if (std::isfinite(ro.collision_s)) {
       const double tc = std::round(ro.collision_s / P.rollout_dt_s);
-      const bool better = fb_time < 0.0 || (fb_closing && !ro.robot_closing) ||
-                          (fb_closing == ro.robot_closing && (tc > fb_time || (tc == fb_time && ro.end_gap_m > fb_gap)));
+      const bool better =
+          fb_time < 0.0 || (fb_closing && !ro.robot_closing) ||
+          (fb_closing == ro.robot_closing && (tc > fb_time || (tc == fb_time && ro.end_gap_m > fb_gap)));
       if (better) {
         fb_closing = ro.robot_closing;
         fb_time = tc;

@@ -69,27 +69,29 @@ std::vector<Scenario> scriptedScenarios() {
   std::vector<Scenario> out;
   // (a) head-on in a 2.4 m corridor (narrow: S.1 applies), the person walks in the middle.
   {
-    Scenario s = make("corridor_head_on", "person walking towards the robot in a narrow corridor",
-                      corridorMap(22, 2.4), {1.0, 1.4}, 0.0, {21.0, 1.4});
+    Scenario s = make("corridor_head_on", "person walking towards the robot in a narrow corridor", corridorMap(22, 2.4),
+                      {1.0, 1.4}, 0.0, {21.0, 1.4});
     s.people.push_back(walker(1, {19.0, 1.4}, {0.5, 1.4}, 0.9));
     out.push_back(std::move(s));
   }
   // (b) overtaking a slow person in a 4 m corridor.
   {
-    Scenario s = make("overtaking", "robot overtakes a slower person walking the same way",
-                      corridorMap(24, 4.0), {1.0, 2.2}, 0.0, {23.0, 2.2});
+    Scenario s = make("overtaking", "robot overtakes a slower person walking the same way", corridorMap(24, 4.0),
+                      {1.0, 2.2}, 0.0, {23.0, 2.2});
     s.people.push_back(walker(1, {4.0, 2.2}, {23.5, 2.2}, 0.3));
     out.push_back(std::move(s));
   }
   // (c) a standing person near the straight line.
   {
-    Scenario s = make("standing_person", "a person stands close to the straight path", boxMap(14, 8), {1.0, 4.0}, 0.0, {13.0, 4.0});
+    Scenario s = make("standing_person", "a person stands close to the straight path", boxMap(14, 8), {1.0, 4.0}, 0.0,
+                      {13.0, 4.0});
     s.people.push_back(stander(1, {7.0, 4.3}, -kPi / 2));
     out.push_back(std::move(s));
   }
   // (d) a group of three walking towards the robot.
   {
-    Scenario s = make("group_of_three", "three people walking together towards the robot", boxMap(24, 9), {1.0, 4.5}, 0.0, {23.0, 4.5});
+    Scenario s = make("group_of_three", "three people walking together towards the robot", boxMap(24, 9), {1.0, 4.5},
+                      0.0, {23.0, 4.5});
     s.people.push_back(walker(1, {18.0, 4.0}, {0.5, 4.0}, 0.8));
     s.people.push_back(walker(2, {18.0, 4.9}, {0.5, 4.9}, 0.8));
     s.people.push_back(walker(3, {18.7, 4.45}, {1.2, 4.45}, 0.8));
@@ -104,8 +106,9 @@ std::vector<Scenario> scriptedScenarios() {
   }
   // (f) no room on the person's left: they walk along the wall that is on their left.
   {
-    Scenario s = make("no_room_left", "person walks close to the wall on their left; the robot must pass on their right",
-                      corridorMap(22, 4.0), {1.0, 1.2}, 0.0, {21.0, 1.2});
+    Scenario s =
+        make("no_room_left", "person walks close to the wall on their left; the robot must pass on their right",
+             corridorMap(22, 4.0), {1.0, 1.2}, 0.0, {21.0, 1.2});
     s.people.push_back(walker(1, {18.0, 0.85}, {0.5, 0.85}, 0.8));
     out.push_back(std::move(s));
   }
@@ -114,13 +117,14 @@ std::vector<Scenario> scriptedScenarios() {
     OccupancyGrid g = boxMap(14, 14);
     g.fillRect({0, 2.6}, {9.6, 14}, CellState::kOccupied);  // inner block leaves an L: y<2.6 and x>9.6
     g.fillRect({12.4, 0}, {14, 14}, CellState::kOccupied);
-    Scenario s = make("blind_corner", "turning around an occluding corner", std::move(g), {1.0, 1.3}, 0.0, {11.0, 12.5});
+    Scenario s =
+        make("blind_corner", "turning around an occluding corner", std::move(g), {1.0, 1.3}, 0.0, {11.0, 12.5});
     out.push_back(std::move(s));
   }
   // (h) an unknown obstacle on the corridor centre line.
   {
-    Scenario s = make("unknown_obstacle", "an obstacle not in the map blocks the straight path",
-                      corridorMap(22, 4.0), {1.0, 2.2}, 0.0, {21.0, 2.2});
+    Scenario s = make("unknown_obstacle", "an obstacle not in the map blocks the straight path", corridorMap(22, 4.0),
+                      {1.0, 2.2}, 0.0, {21.0, 2.2});
     s.hidden_obstacles.push_back({{11.0, 2.2}, 0.5});
     out.push_back(std::move(s));
   }
@@ -130,7 +134,8 @@ std::vector<Scenario> scriptedScenarios() {
     for (double x : {6.0, 12.5, 19.0}) {
       for (double y : {6.0, 12.5, 19.0}) g.fillDisc({x, y}, 0.4, CellState::kOccupied);
     }
-    out.push_back(make("wide_hall", "a 25 m hall with pillars (thesis Fig. 6.7 setting)", std::move(g), {2.0, 3.0}, 0.0, {23.0, 21.0}));
+    out.push_back(make("wide_hall", "a 25 m hall with pillars (thesis Fig. 6.7 setting)", std::move(g), {2.0, 3.0}, 0.0,
+                       {23.0, 21.0}));
   }
   // Narrow door between two rooms: the crossing should be at the door's middle (Voronoi clearance).
   {
@@ -171,7 +176,9 @@ ScenarioRun runScenario(const Scenario& s, PlannerKind planner, const RuleSet& r
   for (const PersonSpec& p : s.people) {
     std::unique_ptr<PersonBehaviour> b;
     switch (p.kind) {
-      case PersonSpec::Kind::kScripted: b = std::make_unique<ScriptedBehaviour>(p.waypoints_M, p.speed_mps, p.start_s); break;
+      case PersonSpec::Kind::kScripted:
+        b = std::make_unique<ScriptedBehaviour>(p.waypoints_M, p.speed_mps, p.start_s);
+        break;
       case PersonSpec::Kind::kReplay: b = std::make_unique<ReplayBehaviour>(p.track); break;
       case PersonSpec::Kind::kSocialForce: {
         SocialForceParams sp;

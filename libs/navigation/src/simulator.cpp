@@ -89,8 +89,8 @@ void Simulation::integrate(const RobotCommand& cmd) {
 void Simulation::record() {
   log_.robot.push_back({t_, robot_.p_M, robot_.velocity(), robot_.theta_rad, true});
   for (std::size_t i = 0; i < people_.size(); ++i) {
-    log_.people[i].push_back({t_, people_[i].p_M, people_[i].v_M, people_[i].heading(rules_.groups.moving_speed_mps),
-                              active_[i] != 0});
+    log_.people[i].push_back(
+        {t_, people_[i].p_M, people_[i].v_M, people_[i].heading(rules_.groups.moving_speed_mps), active_[i] != 0});
   }
 }
 

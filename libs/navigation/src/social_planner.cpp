@@ -50,12 +50,12 @@ std::optional<PlannerKind> plannerKindFromString(const std::string& s) {
 /// Persistent state of the static loop of Algorithm .1 for one planning call.
 struct SocialPlanner::StaticState {
   bool first = true;
-  std::map<int, CrossingLabel> labels;   ///< by IBL id, set once (Alg. .2 runs on the first iteration)
-  std::map<int, Crossing> processed;     ///< fixed milestones from the static rules, by IBL id
-  std::vector<std::uint8_t> c3_blocked;  ///< IBLs too short for the robot (C.3)
-  bool c3_extended = false;              ///< c3_blocked grew beyond the cost field's static set
-  std::vector<Vec2> path;                ///< last SP, densified
-  std::vector<Vec2> milestones;          ///< ordered milestones of the last SP (fixed + processed)
+  std::map<int, CrossingLabel> labels;       ///< by IBL id, set once (Alg. .2 runs on the first iteration)
+  std::map<int, Crossing> processed;         ///< fixed milestones from the static rules, by IBL id
+  std::vector<std::uint8_t> c3_blocked;      ///< IBLs too short for the robot (C.3)
+  bool c3_extended = false;                  ///< c3_blocked grew beyond the cost field's static set
+  std::vector<Vec2> path;                    ///< last SP, densified
+  std::vector<Vec2> milestones;              ///< ordered milestones of the last SP (fixed + processed)
   std::vector<std::size_t> milestone_index;  ///< their sample indices in `path`
 };
 
@@ -82,7 +82,6 @@ SocialPlanner::SocialPlanner(const OccupancyGrid& grid, const Structure& structu
     markShortIbls(r, g, s, blocked);
   });
 }
-
 
 /// Builds SP through `fixed` + processed crossings, extracts the crossings, applies SR_P
 /// until no crossing point moves (the fixed point of Alg. .1 steps 3–19).
@@ -118,9 +117,13 @@ bool SocialPlanner::staticPlan(const std::vector<Vec2>& fixed, StaticState& st, 
         // Towards the goal: descent on the cached goal field (its static blocked set is the same
         // C.3 set); between intermediate milestones: a local A*.
         const bool to_goal = i + 2 == ms.size() && !st.c3_extended;
-        SearchResult sr = to_goal ? field_.search({.start_M = ms[i], .goal_M = ms[i + 1], .inflation_m = r, .deadline = dl}, search_)
-                                  : search_.search({.start_M = ms[i], .goal_M = ms[i + 1], .inflation_m = r,
-                                                    .extra_blocked = &st.c3_blocked, .deadline = dl});
+        SearchResult sr =
+            to_goal ? field_.search({.start_M = ms[i], .goal_M = ms[i + 1], .inflation_m = r, .deadline = dl}, search_)
+                    : search_.search({.start_M = ms[i],
+                                      .goal_M = ms[i + 1],
+                                      .inflation_m = r,
+                                      .extra_blocked = &st.c3_blocked,
+                                      .deadline = dl});
         if (sr.status == SearchStatus::kTimeout) {
           out.status = PlanStatus::kTimeout;
           return false;
@@ -196,7 +199,8 @@ std::vector<Vec2> SocialPlanner::smooth(const std::vector<Vec2>& milestones, con
     }
     const double poly_clear = detail::minClearance(grid_, structure_, ms, 0.05);
     if (worst >= std::min(r, poly_clear) - 1e-6 || round == 11) {
-      if (worst < std::min(r, poly_clear) - 1e-6) return detail::densify(ms, 0.05);  // give up on smoothness, keep it safe
+      if (worst < std::min(r, poly_clear) - 1e-6)
+        return detail::densify(ms, 0.05);  // give up on smoothness, keep it safe
       return samples;
     }
     const auto [seg, q] = detail::projectOntoPolyline(ms, samples[worst_i]);
@@ -211,8 +215,11 @@ std::vector<Vec2> SocialPlanner::smooth(const std::vector<Vec2>& milestones, con
 PlanResult SocialPlanner::planShortest(const PlanRequest& req, const std::vector<std::uint8_t>* extra) {
   Stopwatch sw;
   PlanResult out;
-  SearchResult sr = search_.search({.start_M = req.start_M, .goal_M = req.goal_M, .inflation_m = rules_.robot.radius_m,
-                                    .extra_blocked = extra, .deadline = req.deadline});
+  SearchResult sr = search_.search({.start_M = req.start_M,
+                                    .goal_M = req.goal_M,
+                                    .inflation_m = rules_.robot.radius_m,
+                                    .extra_blocked = extra,
+                                    .deadline = req.deadline});
   if (sr.status == SearchStatus::kFound) {
     out.status = PlanStatus::kOk;
     out.milestones_M = search_.shortcut(sr.path_M, rules_.robot.radius_m, extra);
@@ -228,8 +235,11 @@ PlanResult SocialPlanner::planShortest(const PlanRequest& req, const std::vector
 PlanResult SocialPlanner::planVoronoi(const PlanRequest& req) {
   Stopwatch sw;
   PlanResult out;
-  SearchResult sr = search_.search({.start_M = req.start_M, .goal_M = req.goal_M, .inflation_m = rules_.robot.radius_m,
-                                    .off_voronoi_penalty = 20.0, .deadline = req.deadline});
+  SearchResult sr = search_.search({.start_M = req.start_M,
+                                    .goal_M = req.goal_M,
+                                    .inflation_m = rules_.robot.radius_m,
+                                    .off_voronoi_penalty = 20.0,
+                                    .deadline = req.deadline});
   if (sr.status == SearchStatus::kFound) {
     out.status = PlanStatus::kOk;
     out.milestones_M = sr.path_M;
@@ -326,19 +336,24 @@ SocialPlanner::SideChoice SocialPlanner::chooseSide(const Vec2& robot_M, const V
     c = {rl.y() >= 0 ? 1.0 : -1.0, "P3"};  // already beside: the nearest side dominates S.2
   } else if (h.moving(R.groups.moving_speed_mps) && robot_dir.norm() > 1e-9) {
     const double align = robot_dir.normalized().dot(hdir);
-    if (R.enabled.s2 && align < -0.5) c = {left, "S2"};
-    else if (R.enabled.s3 && align > 0.5 && rl.x() < 0) c = {left, "S3"};
+    if (R.enabled.s2 && align < -0.5)
+      c = {left, "S2"};
+    else if (R.enabled.s3 && align > 0.5 && rl.x() < 0)
+      c = {left, "S3"};
   }
   if (!R.enabled.c1) return c;
   // C.1: the chosen side needs room for the robot beside the (predicted) person or group.
   auto extent = [&](double s) {
-    return s > 0 ? social.left_m - R.proximity.social.left_m + h.radius_m : social.right_m - R.proximity.social.right_m + h.radius_m;
+    return s > 0 ? social.left_m - R.proximity.social.left_m + h.radius_m
+                 : social.right_m - R.proximity.social.right_m + h.radius_m;
   };
   const Vec2 hp = h.predict(t_pass);
   auto feasible = [&](double s) { return lateralRoom(hp, hh, s) - extent(s) >= R.d1(); };
   if (!feasible(c.side)) {
-    if (feasible(-c.side)) c = {-c.side, "C1"};
-    else c = {0.0, "C1"};
+    if (feasible(-c.side))
+      c = {-c.side, "C1"};
+    else
+      c = {0.0, "C1"};
   }
   return c;
 }
@@ -364,7 +379,8 @@ Conflict SocialPlanner::firstConflict(const std::vector<Vec2>& path, const std::
     for (int m : g.members) in_group[static_cast<std::size_t>(m)] = 1;
   }
   for (std::size_t i = 0; i < people.size(); ++i) {
-    if (!in_group[i]) ents.push_back({people[i], R.proximity.personal, R.proximity.social, {static_cast<int>(i)}, false});
+    if (!in_group[i])
+      ents.push_back({people[i], R.proximity.personal, R.proximity.social, {static_cast<int>(i)}, false});
   }
   const Vec2 robot = path.front();
   std::erase_if(ents, [&](const Entity& e) { return (e.h.p_M - robot).norm() > R.trigger_range_m; });

@@ -78,7 +78,8 @@ Vec2 CubicSpline2::secondDerivative(double s) const {
   const std::size_t i = piece(s);
   const double h = knots_[i + 1] - knots_[i];
   const double t = (s - knots_[i]) / h;
-  return ((12 * t - 6) * p_[i] + (-12 * t + 6) * p_[i + 1]) / (h * h) + ((6 * t - 4) * m_[i] + (6 * t - 2) * m_[i + 1]) / h;
+  return ((12 * t - 6) * p_[i] + (-12 * t + 6) * p_[i + 1]) / (h * h) +
+         ((6 * t - 4) * m_[i] + (6 * t - 2) * m_[i + 1]) / h;
 }
 
 std::vector<Vec2> CubicSpline2::sample(double step) const {

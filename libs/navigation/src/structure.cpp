@@ -144,7 +144,9 @@ bool convexCorner(const OccupancyGrid& g, const Vec2& p_M, double half_m) {
 struct MidHash {
   double cell;
   std::unordered_map<std::int64_t, std::vector<int>> buckets;
-  std::int64_t key(int ix, int iy) const { return (static_cast<std::int64_t>(ix) << 32) ^ static_cast<std::uint32_t>(iy); }
+  std::int64_t key(int ix, int iy) const {
+    return (static_cast<std::int64_t>(ix) << 32) ^ static_cast<std::uint32_t>(iy);
+  }
   void add(const Vec2& p, int id) { buckets[key(ix(p.x()), ix(p.y()))].push_back(id); }
   int ix(double v) const { return static_cast<int>(std::floor(v / cell)); }
   template <class F>
@@ -368,7 +370,8 @@ CellWindow updateStructureLocal(Structure& s, const OccupancyGrid& g, const std:
   std::vector<std::int64_t> d2(g.size());
   for (std::size_t i = 0; i < g.size(); ++i) {
     const double d = f.dist_m[i] / f.resolution;
-    d2[i] = f.site[i] < 0 ? std::numeric_limits<std::int64_t>::max() : sqDist(static_cast<int>(i), f.site[i], g.width());
+    d2[i] =
+        f.site[i] < 0 ? std::numeric_limits<std::int64_t>::max() : sqDist(static_cast<int>(i), f.site[i], g.width());
     (void)d;
   }
   MinQueue q;

@@ -14,8 +14,8 @@ std::string renderSvg(const OccupancyGrid& g, const Structure& s, const RuleSet&
   std::ostringstream o;
   o.setf(std::ios::fixed);
   o.precision(2);
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W << " " << H
-    << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g fill=\"#222\">\n";
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
+    << " " << H << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g fill=\"#222\">\n";
   // Blocked cells as horizontal runs keep the file small.
   for (int y = 0; y < H; ++y) {
     for (int x = 0; x < W;) {
@@ -43,7 +43,10 @@ std::string renderSvg(const OccupancyGrid& g, const Structure& s, const RuleSet&
   }
   if (opt.ibls) {
     for (const Ibl& l : s.ibls) {
-      const char* col = l.kind == IblKind::kWide ? "#f99" : l.kind == IblKind::kDoor ? "#c0c" : l.kind == IblKind::kCorridor ? "#06c" : "#f60";
+      const char* col = l.kind == IblKind::kWide       ? "#f99"
+                        : l.kind == IblKind::kDoor     ? "#c0c"
+                        : l.kind == IblKind::kCorridor ? "#06c"
+                                                       : "#f60";
       o << "<line x1=\"" << X(l.p1_M) << "\" y1=\"" << Y(l.p1_M) << "\" x2=\"" << X(l.p2_M) << "\" y2=\"" << Y(l.p2_M)
         << "\" stroke=\"" << col << "\" stroke-width=\"0.6\"><title>IBL " << l.id << " " << toString(l.kind) << " "
         << l.length_m << " m</title></line>\n";
@@ -63,13 +66,14 @@ std::string renderSvg(const OccupancyGrid& g, const Structure& s, const RuleSet&
       const double ax = std::cos(a) >= 0 ? r.front_m : r.back_m;
       const double by = std::sin(a) >= 0 ? r.left_m : r.right_m;
       const Vec2 q(ax * std::cos(a), by * std::sin(a));
-      pts.push_back(c + Vec2(std::cos(heading) * q.x() - std::sin(heading) * q.y(), std::sin(heading) * q.x() + std::cos(heading) * q.y()));
+      pts.push_back(c + Vec2(std::cos(heading) * q.x() - std::sin(heading) * q.y(),
+                             std::sin(heading) * q.x() + std::cos(heading) * q.y()));
     }
     polyline(pts, col, 0.8);
   };
   auto disc = [&](const Vec2& c, double r_m, const char* fill, const std::string& title) {
-    o << "<circle cx=\"" << X(c) << "\" cy=\"" << Y(c) << "\" r=\"" << r_m / res << "\" fill=\"" << fill << "\"><title>" << title
-      << "</title></circle>\n";
+    o << "<circle cx=\"" << X(c) << "\" cy=\"" << Y(c) << "\" r=\"" << r_m / res << "\" fill=\"" << fill << "\"><title>"
+      << title << "</title></circle>\n";
   };
   if (run) {
     for (std::size_t i = 0; i < run->people.size(); ++i) {
@@ -101,7 +105,8 @@ std::string renderSvg(const OccupancyGrid& g, const Structure& s, const RuleSet&
         t.precision(1);
         t << "person " << id << " at t = " << sm.t_s << " s, " << best_d << " m from the robot";
         disc(sm.p_M, radius, "#e80", t.str());
-        disc(run->robot[best].p_M, rules.robot.radius_m, "#66f", "robot at t = " + t.str().substr(t.str().find("t = ") + 4));
+        disc(run->robot[best].p_M, rules.robot.radius_m, "#66f",
+             "robot at t = " + t.str().substr(t.str().find("t = ") + 4));
       } else {
         double next = 0.0;
         for (const auto& sm : run->people[i]) {

@@ -16,8 +16,9 @@ namespace fs = std::filesystem;
 class MapLoader : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("manava_map_loader_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("manava_map_loader_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     write("map.pgm", std::string("P5\n3 2\n255\n") + std::string("\xfe\x00\xcd\xfe\xfe\xfe", 6));
   }
@@ -39,7 +40,9 @@ class MapLoader : public ::testing::Test {
   fs::path dir_;
 };
 
-constexpr const char* kGood = "image: map.pgm\nresolution: 0.05\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+constexpr const char* kGood =
+    "image: map.pgm\nresolution: 0.05\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: "
+    "0.196\n";
 
 TEST_F(MapLoader, GoodMapReadsCellsRowFlipped) {
   const fs::path p = write("map.yaml", kGood);
@@ -62,25 +65,29 @@ TEST_F(MapLoader, MissingKeyNamesFileAndKey) {
 }
 
 TEST_F(MapLoader, BadValueNamesItsLine) {
-  const std::string msg = errorOf("image: map.pgm\norigin: [0, 0, 0]\nresolution: -0.05\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const std::string msg =
+      errorOf("image: map.pgm\norigin: [0, 0, 0]\nresolution: -0.05\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   EXPECT_NE(msg.find("map.yaml:3"), std::string::npos) << msg;
   EXPECT_NE(msg.find("resolution"), std::string::npos) << msg;
 }
 
 TEST_F(MapLoader, ThresholdsOutOfOrderAndUnknownKeysAreErrors) {
-  const std::string thresh = errorOf("image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.3\nfree_thresh: 0.5\n");
+  const std::string thresh =
+      errorOf("image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.3\nfree_thresh: 0.5\n");
   EXPECT_NE(thresh.find("map.yaml:5"), std::string::npos) << thresh;
   EXPECT_NE(thresh.find("free_thresh"), std::string::npos) << thresh;
   const std::string unknown = errorOf(std::string(kGood) + "resolutoin: 0.1\n");
   EXPECT_NE(unknown.find("resolutoin"), std::string::npos) << unknown;
-  const std::string yaw = errorOf("image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0.5]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const std::string yaw =
+      errorOf("image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0.5]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   EXPECT_NE(yaw.find("origin"), std::string::npos) << yaw;
 }
 
 TEST_F(MapLoader, MissingOrBrokenImageNamesTheImage) {
-  const std::string missing = errorOf("image: nowhere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const std::string missing =
+      errorOf("image: nowhere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   EXPECT_NE(missing.find("nowhere.pgm"), std::string::npos) << missing;
-  EXPECT_NE(missing.find("map.yaml:1"), std::string::npos) << missing;  // the `image` key's line
+  EXPECT_NE(missing.find("map.yaml:1"), std::string::npos) << missing;           // the `image` key's line
   write("map.pgm", std::string("P5\n3 2\n255\n") + std::string("\xfe\x00", 2));  // 2 of 6 pixel bytes
   const std::string truncated = errorOf(kGood);
   EXPECT_NE(truncated.find("map.pgm"), std::string::npos) << truncated;

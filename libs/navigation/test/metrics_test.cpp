@@ -1,10 +1,10 @@
 // Social metrics on hand-made trajectories: zone times, passes and their side, the weighted
 // discomfort weights, collision attribution.
+#include "manava/navigation/metrics.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "manava/navigation/metrics.h"
 
 namespace manava::navigation {
 namespace {
@@ -43,7 +43,9 @@ struct Fixture {
   OccupancyGrid map = openBox();
   Structure structure = buildStructure(map);
   RuleSet rules;
-  Metrics compute(const SimResult& r) const { return computeMetrics(r, MetricsContext{map, structure, rules, 20.0, 0.1}); }
+  Metrics compute(const SimResult& r) const {
+    return computeMetrics(r, MetricsContext{map, structure, rules, 20.0, 0.1});
+  }
 };
 
 TEST(Metrics, ZoneTimesOfAStraightPassInFrontOfAStandingPerson) {

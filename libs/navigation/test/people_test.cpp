@@ -19,11 +19,11 @@ PersonState person(int id, Vec2 p, Vec2 v) {
 
 TEST(Groups, ThreeCloseWalkersAgreeingFormOneGroupOthersStayOut) {
   const RuleSet R;
-  const std::vector<PersonState> people{
-      person(1, {0, 0}, {1, 0}), person(2, {0.8, 0}, {1, 0.1}), person(3, {0.4, 0.7}, {1.1, 0}),  // the group
-      person(4, {0.4, -0.8}, {-1, 0}),  // close but walking the other way
-      person(5, {1.2, 0.8}, {1.6, 0}),  // close, same heading, 0.6 m/s faster
-      person(6, {10, 10}, {1, 0})};     // far away
+  const std::vector<PersonState> people{person(1, {0, 0}, {1, 0}),       person(2, {0.8, 0}, {1, 0.1}),
+                                        person(3, {0.4, 0.7}, {1.1, 0}),  // the group
+                                        person(4, {0.4, -0.8}, {-1, 0}),  // close but walking the other way
+                                        person(5, {1.2, 0.8}, {1.6, 0}),  // close, same heading, 0.6 m/s faster
+                                        person(6, {10, 10}, {1, 0})};     // far away
   const auto groups = extractGroups(people, R.groups, R.proximity);
   ASSERT_EQ(groups.size(), 1u);
   std::vector<int> members = groups[0].members;

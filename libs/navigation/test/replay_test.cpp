@@ -16,7 +16,8 @@ std::vector<Scenario> replays() {
 
 TEST(Replay, SocialRobotCausesNoCollisionAndBeatsTheReactiveRobot) {
   const std::vector<Scenario> suite = replays();
-  if (suite.empty()) GTEST_SKIP() << "shared data (MANAVA_SHARED or ../shared/data) with pedestrians/ and maps/laas/ is absent";
+  if (suite.empty())
+    GTEST_SKIP() << "shared data (MANAVA_SHARED or ../shared/data) with pedestrians/ and maps/laas/ is absent";
   const RuleSet rules = defaultRuleSet();
   double social = 0.0, reactive = 0.0;
   int person_caused = 0, reasoned = 0;

@@ -1,9 +1,9 @@
 // The C² chord-length spline: continuity at knots and a hand-solved three-point case.
+#include "manava/navigation/spline.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "manava/navigation/spline.h"
 
 namespace manava::navigation {
 namespace {
@@ -42,7 +42,8 @@ TEST(Spline, PositionVelocityAccelerationContinuousAtEveryKnot) {
       EXPECT_NEAR((s.position(knot) - pts[i]).norm(), 0.0, 1e-12) << "knot " << i;
       EXPECT_NEAR((s.position(knot - e) - s.position(knot + e)).norm(), 0.0, 1e-6);
       EXPECT_NEAR((s.derivative(knot - e) - s.derivative(knot + e)).norm(), 0.0, 1e-5) << "C1 at knot " << i;
-      EXPECT_NEAR((s.secondDerivative(knot - e) - s.secondDerivative(knot + e)).norm(), 0.0, 1e-4) << "C2 at knot " << i;
+      EXPECT_NEAR((s.secondDerivative(knot - e) - s.secondDerivative(knot + e)).norm(), 0.0, 1e-4)
+          << "C2 at knot " << i;
     }
   }
   // The clamped start follows the given heading (unit tangent).

@@ -1,4 +1,6 @@
 // Parts of the agent description shared by every agent kind: postures, arm chains, reach length.
+#include "manava/world/agent_model.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -6,7 +8,6 @@
 #include <string>
 
 #include "agent_model_internal.h"
-#include "manava/world/agent_model.h"
 
 namespace manava::world {
 

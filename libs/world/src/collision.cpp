@@ -197,7 +197,8 @@ std::vector<EntityId> CollisionWorld::agentContacts(const Scene& scene, AgentId 
   return data.hits;
 }
 
-std::vector<EntityId> CollisionWorld::agentContacts(const Scene& scene, AgentId agent, const CollisionRequest& req) const {
+std::vector<EntityId> CollisionWorld::agentContacts(const Scene& scene, AgentId agent,
+                                                    const CollisionRequest& req) const {
   return agentContacts(scene, agent, scene.agent(agent).X_WL, {}, req);
 }
 

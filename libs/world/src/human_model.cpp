@@ -86,7 +86,8 @@ std::shared_ptr<const AgentModel> makeHumanModel(const HumanParams& params) {
 
   // Root on the floor under the pelvis; base_z is the height of the hip joint centres.
   const int base = b.link("base");
-  const int pelvis = b.joint("base_z", JointType::Prismatic, base, Vec3::Zero(), "pelvis", kZ, 0.15 * H, kHipHeight * H);
+  const int pelvis =
+      b.joint("base_z", JointType::Prismatic, base, Vec3::Zero(), "pelvis", kZ, 0.15 * H, kHipHeight * H);
   // Pelvis block from a little below the hips up to the lumbar pivot; it overlaps the torso block by
   // 5 mm so the pair touches in every posture (and is therefore never reported as self-collision).
   b.geometry(pelvis, Box{Vec3(kTorsoDepth * H, kHipWidth * H, (kWaistAboveHip + 0.04) * H + 0.005)},
@@ -115,7 +116,8 @@ std::shared_ptr<const AgentModel> makeHumanModel(const HumanParams& params) {
                                  Vec3(0, side * 0.5 * kShoulderWidth * H, shoulder_above_waist), p + "shoulder");
     const int yaw_link = b.joint(p + "shoulder_yaw", R, shoulder, Vec3::Zero(), p + "shoulder_yaw_link", kZ,
                                  right ? -45 : -135, right ? 135 : 45);
-    const int pitch_link = b.joint(p + "shoulder_pitch", R, yaw_link, Vec3::Zero(), p + "shoulder_pitch_link", -kY, -60, 180);
+    const int pitch_link =
+        b.joint(p + "shoulder_pitch", R, yaw_link, Vec3::Zero(), p + "shoulder_pitch_link", -kY, -60, 180);
     const int upper_arm =
         b.joint(p + "shoulder_roll", R, pitch_link, Vec3::Zero(), p + "upper_arm", right ? -kX : kX, -30, 180);
     b.geometry(upper_arm, Cylinder{kUpperArmRadius * H, kUpperArm * H}, Vec3(0, 0, -0.5 * kUpperArm * H));
@@ -171,12 +173,15 @@ std::shared_ptr<const AgentModel> makeHumanModel(const HumanParams& params) {
     arm.reach_length = detail::stretchedReach(km, arm);
     sem.arms.push_back(arm);
   }
-  for (const char* name : {"torso", "head", "r_upper_arm", "l_upper_arm"}) sem.upper_torso_links.push_back(km.linkIndex(name));
+  for (const char* name : {"torso", "head", "r_upper_arm", "l_upper_arm"})
+    sem.upper_torso_links.push_back(km.linkIndex(name));
   const double hip90 = deg2rad(90);
-  sem.postures["standing"] = {{"base_z", kHipHeight * H}, {"r_hip", 0.0}, {"l_hip", 0.0}, {"r_knee", 0.0}, {"l_knee", 0.0}};
+  sem.postures["standing"] = {
+      {"base_z", kHipHeight * H}, {"r_hip", 0.0}, {"l_hip", 0.0}, {"r_knee", 0.0}, {"l_knee", 0.0}};
   // Sitting: thighs horizontal and shanks vertical, so the hip joints sit at knee height and the
   // soles stay on the floor.
-  sem.postures["sitting"] = {{"base_z", kKneeHeight * H}, {"r_hip", hip90}, {"l_hip", hip90}, {"r_knee", hip90}, {"l_knee", hip90}};
+  sem.postures["sitting"] = {
+      {"base_z", kKneeHeight * H}, {"r_hip", hip90}, {"l_hip", hip90}, {"r_knee", hip90}, {"l_knee", hip90}};
   return model;
 }
 

@@ -94,9 +94,8 @@ void KinematicModel::finalize() {
   const int n_links = static_cast<int>(links.size());
   if (n_links == 0) throw std::invalid_argument("KinematicModel::finalize: the model has no links");
   if (static_cast<int>(joints.size()) != n_links - 1) {
-    throw std::invalid_argument("KinematicModel::finalize: a tree of " + std::to_string(n_links) +
-                                " links needs " + std::to_string(n_links - 1) + " joints, got " +
-                                std::to_string(joints.size()));
+    throw std::invalid_argument("KinematicModel::finalize: a tree of " + std::to_string(n_links) + " links needs " +
+                                std::to_string(n_links - 1) + " joints, got " + std::to_string(joints.size()));
   }
   // Parent joint of every link, as filled in by the caller through joint.child_link.
   std::vector<int> parent_joint(n_links, -1);
@@ -132,8 +131,8 @@ void KinematicModel::finalize() {
   for (int l = 0; l < n_links; ++l) {
     if (parent_joint[l] < 0) {
       if (root >= 0) {
-        throw std::invalid_argument("KinematicModel::finalize: links '" + links[root].name + "' and '" +
-                                    links[l].name + "' both have no parent, expected one root");
+        throw std::invalid_argument("KinematicModel::finalize: links '" + links[root].name + "' and '" + links[l].name +
+                                    "' both have no parent, expected one root");
       }
       root = l;
     }
@@ -151,8 +150,8 @@ void KinematicModel::finalize() {
     for (int ji : child_joints[order[k]]) order.push_back(joints[ji].child_link);
   }
   if (static_cast<int>(order.size()) != n_links) {
-    throw std::invalid_argument("KinematicModel::finalize: some links are not connected to root '" +
-                                links[root].name + "' (the joints form a cycle)");
+    throw std::invalid_argument("KinematicModel::finalize: some links are not connected to root '" + links[root].name +
+                                "' (the joints form a cycle)");
   }
   std::vector<int> new_index(n_links);
   for (int k = 0; k < n_links; ++k) new_index[order[k]] = k;
@@ -191,15 +190,12 @@ void forwardKinematics(const KinematicModel& model, const Pose& X_WB, const Eige
     const Joint& j = model.joints[model.links[i].parent_joint];
     Pose X_WC = out[j.parent_link] * j.X_PJ;
     switch (j.type) {
-      case JointType::Fixed:
-        break;
+      case JointType::Fixed: break;
       case JointType::Revolute:
       case JointType::Continuous:
         X_WC.linear() = X_WC.linear() * Eigen::AngleAxisd(q[j.q_index], j.axis).toRotationMatrix();
         break;
-      case JointType::Prismatic:
-        X_WC.translation() += X_WC.linear() * (j.axis * q[j.q_index]);
-        break;
+      case JointType::Prismatic: X_WC.translation() += X_WC.linear() * (j.axis * q[j.q_index]); break;
     }
     out[i] = X_WC;
   }

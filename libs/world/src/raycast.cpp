@@ -35,7 +35,7 @@ struct RayCaster::Impl {
   std::vector<std::uint32_t> geom_entity;  ///< Embree geometry id -> entity id
   std::vector<std::uint32_t> geom_body;    ///< Embree geometry id -> body index
   std::vector<std::vector<unsigned>> entity_geoms;
-  std::vector<TriMesh> local_meshes;       ///< per body, in the body frame
+  std::vector<TriMesh> local_meshes;  ///< per body, in the body frame
   std::size_t triangles = 0;
 
   ~Impl() {
@@ -61,9 +61,10 @@ struct RayCaster::Impl {
     TriMesh mesh = tessellate(*b.shape, params.curve_segments);
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     // Buffers are allocated by Embree; the vertex buffer gets one float of padding for SSE loads.
-    rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices.size() + 1);
+    rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                            mesh.vertices.size() + 1);
     auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                3 * sizeof(unsigned), mesh.triangles.size()));
+                                                               3 * sizeof(unsigned), mesh.triangles.size()));
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
       for (int k = 0; k < 3; ++k) idx[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
     rtcSetGeometryIntersectFilterFunction(g, nullptr);

@@ -61,8 +61,7 @@ double jointValue(const KinematicModel& km, int j, const YamlValue& v) {
   return value;
 }
 
-void parseSemantics(const YamlValue& root, const KinematicModel& km, const std::string& urdf_name,
-                    AgentModel& model) {
+void parseSemantics(const YamlValue& root, const KinematicModel& km, const std::string& urdf_name, AgentModel& model) {
   IssueCollector issues;
   AgentSemantics& sem = model.semantics;
   sem.kind = AgentKind::Robot;
@@ -176,9 +175,11 @@ std::shared_ptr<const AgentModel> loadFromFiles(const fs::path& urdf_path, const
   yaml_path.replace_extension(".yaml");
   std::error_code ec;
   if (!fs::is_regular_file(yaml_path, ec)) {
-    throw InputError(InputIssue{{yaml_path.string(), 0, 0}, "",
-                                "the semantic description (eye, fov, arms, ...) beside " + urdf_path.filename().string(),
-                                "no such file"});
+    throw InputError(
+        InputIssue{{yaml_path.string(), 0, 0},
+                   "",
+                   "the semantic description (eye, fov, arms, ...) beside " + urdf_path.filename().string(),
+                   "no such file"});
   }
   parseSemantics(loadYamlFile(yaml_path), model->kinematics, urdf_path.filename().string(), *model);
   return model;
@@ -201,8 +202,8 @@ std::shared_ptr<const AgentModel> loadRobotModel(const std::string& model_or_pat
     std::string names;
     for (const std::string& b : builtin) names += (names.empty() ? "" : ", ") + b;
     if (!looks_like_path) {
-      throw InputError(InputIssue{{}, "model", "a built-in robot (" + names + ") or a path to a .urdf file",
-                                  "'" + model_or_path + "'"});
+      throw InputError(InputIssue{
+          {}, "model", "a built-in robot (" + names + ") or a path to a .urdf file", "'" + model_or_path + "'"});
     }
     path = p.is_absolute() ? p : base_dir / p;
     std::error_code ec;

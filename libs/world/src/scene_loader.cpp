@@ -24,7 +24,8 @@ Pose readPose(const YamlValue& v) {
 Shape readShape(const YamlValue& v, const std::filesystem::path& base_dir) {
   v.allowOnly({"box", "cylinder", "sphere", "mesh"});
   const auto keys = v.keys();
-  if (keys.size() != 1) v.fail("exactly one of box, cylinder, sphere, mesh", std::to_string(keys.size()) + " shape kinds");
+  if (keys.size() != 1)
+    v.fail("exactly one of box, cylinder, sphere, mesh", std::to_string(keys.size()) + " shape kinds");
   if (auto b = v.find("box")) {
     const auto n = b->asNumbers(3);
     for (std::size_t i = 0; i < 3; ++i) (*b)[i].asPositive();
@@ -52,7 +53,8 @@ Shape readShape(const YamlValue& v, const std::filesystem::path& base_dir) {
   const YamlValue f = m.at("file");
   const std::filesystem::path path = base_dir / f.asString();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) f.fail("a readable mesh file", "'" + f.asString() + "' (no such file)");
+  if (!std::filesystem::is_regular_file(path, ec))
+    f.fail("a readable mesh file", "'" + f.asString() + "' (no such file)");
   try {
     return MeshShape{loadMesh(path, scale), path.string()};
   } catch (const InputError& e) {
@@ -103,8 +105,9 @@ void applyJoints(const YamlValue& joints, Agent& a) {
     if (jt.type != JointType::Continuous && (value < jt.lower - 1e-9 || value > jt.upper + 1e-9)) {
       const bool deg = jt.type != JointType::Prismatic;
       const double k = deg ? 180.0 / kPi : 1.0;
-      jv.fail(fmt::format("a value within the joint limits [{:g}, {:g}] {}", jt.lower * k, jt.upper * k, deg ? "deg" : "m"),
-              jv.describe());
+      jv.fail(
+          fmt::format("a value within the joint limits [{:g}, {:g}] {}", jt.lower * k, jt.upper * k, deg ? "deg" : "m"),
+          jv.describe());
     }
     a.q[jt.q_index] = value;
   }
@@ -120,7 +123,8 @@ AgentEntry readAgent(const YamlValue& v, const std::filesystem::path& base_dir,
   if (a.name.empty()) v.at("id").fail("a non-empty id", "an empty string");
   const std::string type = v.at("type").asEnum({"human", "robot"});
   if (type == "human") {
-    if (v.has("model")) v.at("model").fail("no model for a human (the human is built in; use height)", v.at("model").describe());
+    if (v.has("model"))
+      v.at("model").fail("no model for a human (the human is built in; use height)", v.at("model").describe());
     a.height = 1.75;
     if (auto h = v.find("height")) {
       a.height = h->asPositive();
@@ -131,7 +135,8 @@ AgentEntry readAgent(const YamlValue& v, const std::filesystem::path& base_dir,
     if (!model) model = makeHumanModel(HumanParams{a.height});
     a.model = model;
   } else {
-    if (v.has("height")) v.at("height").fail("no height for a robot (it comes from its model)", v.at("height").describe());
+    if (v.has("height"))
+      v.at("height").fail("no height for a robot (it comes from its model)", v.at("height").describe());
     const YamlValue m = v.at("model");
     try {
       a.model = loadRobotModel(m.asString(), base_dir);
@@ -178,8 +183,9 @@ Workspace readWorkspace(const YamlValue& v) {
   if (auto c = v.find("cell")) w.cell = c->asPositive();
   for (int i = 0; i < 3; ++i)
     if (!(w.max[i] > w.min[i]))
-      v.at("max").fail(fmt::format("max > min on every axis (min is [{:g}, {:g}, {:g}])", w.min.x(), w.min.y(), w.min.z()),
-                       fmt::format("[{:g}, {:g}, {:g}]", w.max.x(), w.max.y(), w.max.z()));
+      v.at("max").fail(
+          fmt::format("max > min on every axis (min is [{:g}, {:g}, {:g}])", w.min.x(), w.min.y(), w.min.z()),
+          fmt::format("[{:g}, {:g}, {:g}]", w.max.x(), w.max.y(), w.max.z()));
   if (w.cellCount() > kMaxWorkspaceCells) {
     v.fail("a workspace of at most " + std::to_string(kMaxWorkspaceCells) + " cells (enlarge cell or shrink the box)",
            std::to_string(w.cellCount()) + " cells");

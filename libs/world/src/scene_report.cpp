@@ -55,7 +55,9 @@ json sceneToJson(const Scene& scene) {
   for (std::size_t i = 0; i < scene.entities().size(); ++i) {
     const Entity& e = scene.entities()[i];
     const Aabb box = scene.entityAabb(EntityId(static_cast<EntityId::value_type>(i)));
-    json ej{{"id", e.name}, {"kind", entityKindName(e.kind)}, {"pose", poseJson(e.X_WE)},
+    json ej{{"id", e.name},
+            {"kind", entityKindName(e.kind)},
+            {"pose", poseJson(e.X_WE)},
             {"aabb", {{"min", vec(box.min)}, {"max", vec(box.max)}}}};
     if (e.kind != EntityKind::Agent) {
       ej["shape"] = shapeJson(e.shape);
@@ -101,8 +103,9 @@ std::string sceneSummary(const Scene& scene) {
                      scene.workspace.cellCount());
   out += fmt::format("{:<14} {:<6} {:<18} {:>4} {:>6}  {}\n", "agent", "kind", "model", "dof", "links", "posture");
   for (const Agent& a : scene.agents())
-    out += fmt::format("{:<14} {:<6} {:<18} {:>4} {:>6}  {}\n", a.name, a.isHuman() ? "human" : "robot", a.model->name,
-                       a.model->kinematics.dof(), a.model->kinematics.links.size(), a.posture.empty() ? "-" : a.posture);
+    out +=
+        fmt::format("{:<14} {:<6} {:<18} {:>4} {:>6}  {}\n", a.name, a.isHuman() ? "human" : "robot", a.model->name,
+                    a.model->kinematics.dof(), a.model->kinematics.links.size(), a.posture.empty() ? "-" : a.posture);
   return out;
 }
 

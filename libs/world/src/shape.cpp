@@ -180,11 +180,11 @@ TriMesh convexHull(const std::vector<Vec3f>& points) {
 
 std::shared_ptr<const TriMesh> loadMesh(const std::filesystem::path& path, const Vec3& scale) {
   Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  const aiScene* scene = importer.ReadFile(
+      path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
   if (!scene || !scene->mRootNode) {
-    throw InputError(InputIssue{{path.string(), 0, 0}, "", "a readable mesh file (OBJ, STL, DAE, ...)",
-                                importer.GetErrorString()});
+    throw InputError(
+        InputIssue{{path.string(), 0, 0}, "", "a readable mesh file (OBJ, STL, DAE, ...)", importer.GetErrorString()});
   }
   auto mesh = std::make_shared<TriMesh>();
   for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) {

@@ -27,8 +27,7 @@ namespace {
 /// parses are serialised.
 class CapturingHandler : public console_bridge::OutputHandler {
  public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
-           int /*line*/) override {
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/, int /*line*/) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
       if (!errors.empty()) errors += "; ";
       errors += text;
@@ -51,8 +50,7 @@ bool finite(const urdf::Vector3& v) { return std::isfinite(v.x) && std::isfinite
 
 Pose toPose(const urdf::Pose& p, const std::string& source, const std::string& key) {
   const urdf::Rotation& r = p.rotation;
-  if (!finite(p.position) || !std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z) ||
-      !std::isfinite(r.w)) {
+  if (!finite(p.position) || !std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z) || !std::isfinite(r.w)) {
     fail(source, key, "finite numbers in <origin xyz rpy>", "a non-finite value");
   }
   Pose X = Pose::Identity();
@@ -131,8 +129,8 @@ Shape convertGeometry(const urdf::Geometry& g, const std::string& source, const 
         for (const fs::path& c : candidates) tried += (tried.empty() ? "" : ", ") + c.string();
         fail(source, key, "a readable mesh file (tried " + tried + ")", "'" + m.filename + "'");
       }
-      const std::string cache_key =
-          found.string() + "|" + std::to_string(scale.x()) + "," + std::to_string(scale.y()) + "," + std::to_string(scale.z());
+      const std::string cache_key = found.string() + "|" + std::to_string(scale.x()) + "," + std::to_string(scale.y()) +
+                                    "," + std::to_string(scale.z());
       auto it = cache.find(cache_key);
       if (it == cache.end()) it = cache.emplace(cache_key, loadMesh(found, scale)).first;
       return MeshShape{it->second, found.string()};
@@ -147,8 +145,10 @@ JointType convertJointType(const urdf::Joint& j, const std::string& source) {
     case urdf::Joint::CONTINUOUS: return JointType::Continuous;
     case urdf::Joint::PRISMATIC: return JointType::Prismatic;
     case urdf::Joint::FIXED: return JointType::Fixed;
-    case urdf::Joint::FLOATING: fail(source, "joint '" + j.name + "'", "type revolute, continuous, prismatic or fixed", "floating");
-    case urdf::Joint::PLANAR: fail(source, "joint '" + j.name + "'", "type revolute, continuous, prismatic or fixed", "planar");
+    case urdf::Joint::FLOATING:
+      fail(source, "joint '" + j.name + "'", "type revolute, continuous, prismatic or fixed", "floating");
+    case urdf::Joint::PLANAR:
+      fail(source, "joint '" + j.name + "'", "type revolute, continuous, prismatic or fixed", "planar");
     default: break;
   }
   fail(source, "joint '" + j.name + "'", "type revolute, continuous, prismatic or fixed", "an unknown type");
@@ -156,8 +156,7 @@ JointType convertJointType(const urdf::Joint& j, const std::string& source) {
 
 }  // namespace
 
-KinematicModel modelFromUrdf(const std::string& urdf_xml, const std::string& source,
-                             const fs::path& mesh_base) {
+KinematicModel modelFromUrdf(const std::string& urdf_xml, const std::string& source, const fs::path& mesh_base) {
   urdf::ModelInterfaceSharedPtr urdf_model;
   std::string parse_errors;
   {
@@ -207,7 +206,8 @@ KinematicModel modelFromUrdf(const std::string& urdf_xml, const std::string& sou
   }
 
   for (const auto& [name, l] : urdf_model->links_) {
-    if (!link_index.count(name)) fail(source, "link '" + name + "'", "a link connected to root '" + root->name + "'", "a separate tree");
+    if (!link_index.count(name))
+      fail(source, "link '" + name + "'", "a link connected to root '" + root->name + "'", "a separate tree");
   }
 
   for (const auto& [name, uj] : urdf_model->joints_) {
@@ -225,8 +225,8 @@ KinematicModel modelFromUrdf(const std::string& urdf_xml, const std::string& sou
     if (j.type != JointType::Fixed) {
       const Vec3 axis(uj->axis.x, uj->axis.y, uj->axis.z);
       if (!finite(uj->axis) || axis.norm() < 1e-9) {
-        fail(source, key + " axis", "a non-zero finite axis", "(" + std::to_string(axis.x()) + ", " +
-                                                               std::to_string(axis.y()) + ", " + std::to_string(axis.z()) + ")");
+        fail(source, key + " axis", "a non-zero finite axis",
+             "(" + std::to_string(axis.x()) + ", " + std::to_string(axis.y()) + ", " + std::to_string(axis.z()) + ")");
       }
       j.axis = axis.normalized();
     }

@@ -52,7 +52,8 @@ std::vector<WorldFrame> parseWorldStream(const std::string& text, const std::str
     if (!j.contains("t") || !j["t"].is_number()) bad(name, line, "t", "a time in seconds", j.value("t", json()).dump());
     f.t = j["t"].get<double>();
     if (!frames.empty() && f.t < frames.back().t)
-      bad(name, line, "t", "times that do not decrease (previous " + std::to_string(frames.back().t) + ")", std::to_string(f.t));
+      bad(name, line, "t", "times that do not decrease (previous " + std::to_string(frames.back().t) + ")",
+          std::to_string(f.t));
     if (j.contains("poses")) {
       for (auto& [id, p] : j["poses"].items()) {
         const std::string key = "poses." + id;

@@ -1,6 +1,8 @@
 // Agent models: the parametric human (standing, sitting, leaning, stretched arms — every expected
 // value computed by hand from the stature fractions of docs/human-model.md), the three built-in
 // robots (eye and hand frames from their URDF numbers), postures, and semantic-YAML errors.
+#include "manava/world/agent_model.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -10,7 +12,6 @@
 #include <fstream>
 
 #include "manava/core/error.h"
-#include "manava/world/agent_model.h"
 
 namespace manava::world {
 namespace {
@@ -167,9 +168,10 @@ TEST(HumanModelTest, LeanTurnAndHeadMotion) {
   // rotates about +y.
   h.set("waist_pitch", a);
   h.fk();
-  expectNear(h.eye().translation(),
-             Vec3((0.05 * std::cos(a) + 0.331 * std::sin(a)) * H, 0, (0.605 - 0.05 * std::sin(a) + 0.331 * std::cos(a)) * H),
-             "eye leaning 30");
+  expectNear(
+      h.eye().translation(),
+      Vec3((0.05 * std::cos(a) + 0.331 * std::sin(a)) * H, 0, (0.605 - 0.05 * std::sin(a) + 0.331 * std::cos(a)) * H),
+      "eye leaning 30");
   expectNear(h.eye().linear() * Vec3::UnitX(), Vec3(std::cos(a), 0, -std::sin(a)), "gaze leaning 30 (downward)");
   // Head tilt + is downward, pan + is to the left.
   h.set("waist_pitch", 0);
@@ -388,8 +390,8 @@ postures:
 class RobotFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manava_robot_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("manava_robot_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -422,41 +424,48 @@ TEST_F(RobotFileTest, LoadsByRelativePath) {
   EXPECT_LT((m->semantics.X_LE.linear() * Vec3::UnitX() - Vec3(0, 1, 0)).norm(), 1e-12);  // rpy in degrees
   EXPECT_NEAR(m->semantics.postures.at("standing").at("pan"), deg2rad(10), 1e-12);
   EXPECT_EQ(m->semantics.torso_lean, -1);
-  EXPECT_TRUE(m->semantics.mobile_base);  // default
+  EXPECT_TRUE(m->semantics.mobile_base);    // default
   EXPECT_EQ(m->semantics.gripper, "none");  // default
 }
 
 TEST_F(RobotFileTest, SemanticErrorsNameFileLineAndKey) {
-  std::string e = errorOf("unknown_key", "name: x\ncolour: red\neye: {link: head}\nfov: {horizontal: 90, vertical: 60}\n"
-                                         "arms: []\nupper_torso_links: [body]\n");
+  std::string e = errorOf("unknown_key",
+                          "name: x\ncolour: red\neye: {link: head}\nfov: {horizontal: 90, vertical: 60}\n"
+                          "arms: []\nupper_torso_links: [body]\n");
   EXPECT_THAT(e, HasSubstr("unknown_key.yaml:2:"));
   EXPECT_THAT(e, HasSubstr("unknown key 'colour'"));
 
-  e = errorOf("bad_link", "eye: {link: nose}\nfov: {horizontal: 90, vertical: 60}\narms: []\nupper_torso_links: [body]\n");
+  e = errorOf("bad_link",
+              "eye: {link: nose}\nfov: {horizontal: 90, vertical: 60}\narms: []\nupper_torso_links: [body]\n");
   EXPECT_THAT(e, HasSubstr("bad_link.yaml:1:"));
   EXPECT_THAT(e, HasSubstr("key 'eye.link': expected a link of bad_link.urdf, got 'nose'"));
 
-  e = errorOf("wide_fov", "eye: {link: head}\nfov: {horizontal: 200, vertical: 60}\narms: []\nupper_torso_links: [body]\n");
+  e = errorOf("wide_fov",
+              "eye: {link: head}\nfov: {horizontal: 200, vertical: 60}\narms: []\nupper_torso_links: [body]\n");
   EXPECT_THAT(e, HasSubstr("wide_fov.yaml:2:"));
   EXPECT_THAT(e, HasSubstr("key 'fov.horizontal': expected an angle in degrees within (0, 180)"));
 
   e = errorOf("fixed_neck",
-              "eye: {link: head}\nfov: {horizontal: 90, vertical: 60}\narms: []\nneck: {pan: mount}\nupper_torso_links: [body]\n");
+              "eye: {link: head}\nfov: {horizontal: 90, vertical: 60}\narms: []\nneck: {pan: "
+              "mount}\nupper_torso_links: [body]\n");
   EXPECT_THAT(e, HasSubstr("fixed_neck.yaml:4:"));
   EXPECT_THAT(e, HasSubstr("key 'neck.pan': expected a movable joint of fixed_neck.urdf, got fixed joint 'mount'"));
 
-  e = errorOf("arm_upside_down", "eye: {link: head}\nfov: {horizontal: 90, vertical: 60}\n"
-                                 "arms:\n  - {side: right, shoulder: hand, hand: shoulder}\nupper_torso_links: [body]\n");
+  e = errorOf("arm_upside_down",
+              "eye: {link: head}\nfov: {horizontal: 90, vertical: 60}\n"
+              "arms:\n  - {side: right, shoulder: hand, hand: shoulder}\nupper_torso_links: [body]\n");
   EXPECT_THAT(e, HasSubstr("arm_upside_down.yaml:4:"));
   EXPECT_THAT(e, HasSubstr("key 'arms[0].hand': expected a link below shoulder 'hand'"));
 
-  e = errorOf("posture_limit", "eye: {link: head}\nfov: {horizontal: 90, vertical: 60}\narms: []\n"
-                               "upper_torso_links: [body]\npostures:\n  standing: {pan: 120}\n");
+  e = errorOf("posture_limit",
+              "eye: {link: head}\nfov: {horizontal: 90, vertical: 60}\narms: []\n"
+              "upper_torso_links: [body]\npostures:\n  standing: {pan: 120}\n");
   EXPECT_THAT(e, HasSubstr("posture_limit.yaml:6:"));
   EXPECT_THAT(e, HasSubstr("key 'postures.standing.pan': expected a value within [-90, 90] deg"));
 
-  e = errorOf("posture_name", "eye: {link: head}\nfov: {horizontal: 90, vertical: 60}\narms: []\n"
-                              "upper_torso_links: [body]\npostures:\n  dancing: {pan: 1}\n");
+  e = errorOf("posture_name",
+              "eye: {link: head}\nfov: {horizontal: 90, vertical: 60}\narms: []\n"
+              "upper_torso_links: [body]\npostures:\n  dancing: {pan: 1}\n");
   EXPECT_THAT(e, HasSubstr("unknown key 'dancing'"));
 
   e = errorOf("missing_fov", "eye: {link: head}\narms: []\nupper_torso_links: [body]\n");
@@ -464,7 +473,8 @@ TEST_F(RobotFileTest, SemanticErrorsNameFileLineAndKey) {
   EXPECT_THAT(e, HasSubstr("key 'fov'"));
 
   // Every problem of one file is reported together.
-  e = errorOf("two_problems", "eye: {link: nose}\nfov: {horizontal: 90, vertical: -1}\narms: []\nupper_torso_links: [body]\n");
+  e = errorOf("two_problems",
+              "eye: {link: nose}\nfov: {horizontal: 90, vertical: -1}\narms: []\nupper_torso_links: [body]\n");
   EXPECT_EQ(last_issues_, 2u) << e;
   EXPECT_THAT(e, HasSubstr("eye.link"));
   EXPECT_THAT(e, HasSubstr("fov.vertical"));
@@ -479,7 +489,9 @@ TEST_F(RobotFileTest, MissingFilesAndUnknownNames) {
     loadRobotModel("r2d2", dir_);
     FAIL() << "no error for an unknown robot name";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("key 'model': expected a built-in robot (pr2, jido, hrp2) or a path to a .urdf file, got 'r2d2'"));
+    EXPECT_THAT(
+        e.what(),
+        HasSubstr("key 'model': expected a built-in robot (pr2, jido, hrp2) or a path to a .urdf file, got 'r2d2'"));
   }
   try {
     loadRobotModel("nowhere/robot.urdf", dir_);

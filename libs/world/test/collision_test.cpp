@@ -25,8 +25,8 @@ TEST(CollisionWorld, KnownCollidingAndFreePairs) {
   const Scene s = stackScene();
   const CollisionWorld cw(s);
   auto id = [&](const char* n) { return *s.findEntity(n); };
-  EXPECT_TRUE(cw.entitiesCollide(id("table"), id("cube")));     // resting contact counts
-  EXPECT_TRUE(cw.entitiesCollide(id("table"), id("bottle")));   // half sunk into the top
+  EXPECT_TRUE(cw.entitiesCollide(id("table"), id("cube")));    // resting contact counts
+  EXPECT_TRUE(cw.entitiesCollide(id("table"), id("bottle")));  // half sunk into the top
   EXPECT_FALSE(cw.entitiesCollide(id("cube"), id("ball")));
   EXPECT_FALSE(cw.entitiesCollide(id("table"), id("far_box")));
   const auto pairs = cw.allContacts();

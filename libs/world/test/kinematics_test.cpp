@@ -1,20 +1,21 @@
 // Kinematic model and forward kinematics: hand-computed poses on a crafted URDF, tree checks, limits,
 // URDF errors, and a cross-check against KDL on random trees and on the real PR2 description.
+#include "manava/world/kinematics.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <kdl/chain.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/tree.hpp>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/tree.hpp>
 #include <random>
 #include <sstream>
-#include <unistd.h>
 
 #include "manava/core/error.h"
 #include "manava/world/agent_model.h"
-#include "manava/world/kinematics.h"
 
 namespace manava::world {
 namespace {
@@ -63,8 +64,9 @@ void setQ(const KinematicModel& m, Eigen::VectorXd& q, const std::string& joint,
 }
 
 void expectPoseNear(const Pose& a, const Pose& b, double tol, const std::string& what) {
-  EXPECT_LT((a.translation() - b.translation()).norm(), tol) << what << "\n" << a.translation().transpose()
-                                                              << "\nvs\n" << b.translation().transpose();
+  EXPECT_LT((a.translation() - b.translation()).norm(), tol) << what << "\n"
+                                                             << a.translation().transpose() << "\nvs\n"
+                                                             << b.translation().transpose();
   EXPECT_LT((a.linear() - b.linear()).norm(), tol) << what;
 }
 
@@ -138,8 +140,8 @@ TEST(ForwardKinematicsTest, TinyUrdfHandComputed) {
 TEST(KinematicModelTest, NeutralClampAndLimits) {
   const KinematicModel m = tinyModel();
   const Eigen::VectorXd n = m.neutral();
-  EXPECT_DOUBLE_EQ(qOf(m, n, "j1"), 0.0);   // 0 is inside [-1.5, 2]
-  EXPECT_DOUBLE_EQ(qOf(m, n, "j2"), 0.1);   // 0 clamped up to the lower limit
+  EXPECT_DOUBLE_EQ(qOf(m, n, "j1"), 0.0);  // 0 is inside [-1.5, 2]
+  EXPECT_DOUBLE_EQ(qOf(m, n, "j2"), 0.1);  // 0 clamped up to the lower limit
   EXPECT_DOUBLE_EQ(qOf(m, n, "j4"), 0.0);
   EXPECT_TRUE(m.withinLimits(n));
 

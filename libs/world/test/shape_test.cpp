@@ -41,8 +41,8 @@ TEST(Shape, ConvexHullOfCubeCornersAndInteriorPoints) {
   pts.emplace_back(0.5f, 0.5f, 0.5f);
   pts.emplace_back(0.2f, 0.7f, 0.4f);
   const TriMesh hull = convexHull(pts);
-  EXPECT_EQ(hull.vertices.size(), 8u);   // interior points dropped
-  EXPECT_EQ(hull.triangles.size(), 12u); // 6 faces, 2 triangles each
+  EXPECT_EQ(hull.vertices.size(), 8u);    // interior points dropped
+  EXPECT_EQ(hull.triangles.size(), 12u);  // 6 faces, 2 triangles each
 }
 
 TEST(Shape, MeshLoadsWithScale) {

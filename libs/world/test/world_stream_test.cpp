@@ -46,8 +46,10 @@ TEST(WorldStream, BadLinesNameLineAndKey) {
     }
     return std::string();
   };
-  EXPECT_EQ(msg("{\"t\": 1}\n{\"t\": 0.5}\n"), "s.jsonl:2: key 't': expected times that do not decrease (previous 1.000000), got 0.500000");
-  EXPECT_EQ(msg("{\"t\": 0, \"pose\": {}}\n"), "s.jsonl:1: key 'pose': expected one of the keys t, poses, joints, got unknown key 'pose'");
+  EXPECT_EQ(msg("{\"t\": 1}\n{\"t\": 0.5}\n"),
+            "s.jsonl:2: key 't': expected times that do not decrease (previous 1.000000), got 0.500000");
+  EXPECT_EQ(msg("{\"t\": 0, \"pose\": {}}\n"),
+            "s.jsonl:1: key 'pose': expected one of the keys t, poses, joints, got unknown key 'pose'");
   EXPECT_EQ(msg("{\"t\": 0, \"poses\": {\"box\": {\"xyz\": [1, 2]}}}\n"),
             "s.jsonl:1: key 'poses.box.xyz': expected a list of 3 numbers, got [1,2]");
   EXPECT_NE(msg("not json\n").find("s.jsonl:1: expected one JSON object per line"), std::string::npos);

@@ -73,7 +73,8 @@ class Bitset {
   }
   std::size_t countAnd(const Bitset& o) const {
     std::size_t n = 0;
-    for (std::size_t k = 0; k < words_.size(); ++k) n += static_cast<std::size_t>(std::popcount(words_[k] & o.words_[k]));
+    for (std::size_t k = 0; k < words_.size(); ++k)
+      n += static_cast<std::size_t>(std::popcount(words_[k] & o.words_[k]));
     return n;
   }
 

@@ -64,8 +64,8 @@ namespace detail {
 }  // namespace manava
 
 /// Always-on invariant check: a failure is a bug in manava, so it aborts with file:line.
-#define MANAVA_DEMAND(cond, msg)                                          \
-  do {                                                                    \
+#define MANAVA_DEMAND(cond, msg)                                                   \
+  do {                                                                             \
     if (!(cond)) ::manava::detail::demandFailed(#cond, __FILE__, __LINE__, (msg)); \
   } while (false)
 

@@ -27,21 +27,22 @@ struct VarianceSet {
 
 /// The named variance sets of the guide (spec §11.4, §11.9), loaded from data/guide/guide.yaml.
 struct VarianceSets {
-  VarianceSet mentor{3.5, 1.75, 2.0 * kPi / 3.0, 1.0};     ///< guiding (thesis)
-  VarianceSet narrow{3.5, 1.75, kPi, 1.0};                  ///< passage too narrow for side by side (thesis)
-  VarianceSet resume{3.5, 1.75, kPi / 2.0, 0.5};            ///< returning from wait (thesis)
-  VarianceSet passing{2.5, 1.25, 5.0 * kPi / 6.0, 1.0};     ///< person passing the other way (angle: thesis; distances tightened: ours)
-  VarianceSet meeting{3.5, 1.75, 2.0 * kPi / 3.0, 1.0};     ///< P(P_meet), 3-D (speed unused; spec §11.9 INTERP)
+  VarianceSet mentor{3.5, 1.75, 2.0 * kPi / 3.0, 1.0};  ///< guiding (thesis)
+  VarianceSet narrow{3.5, 1.75, kPi, 1.0};              ///< passage too narrow for side by side (thesis)
+  VarianceSet resume{3.5, 1.75, kPi / 2.0, 0.5};        ///< returning from wait (thesis)
+  VarianceSet passing{2.5, 1.25, 5.0 * kPi / 6.0,
+                      1.0};  ///< person passing the other way (angle: thesis; distances tightened: ours)
+  VarianceSet meeting{3.5, 1.75, 2.0 * kPi / 3.0, 1.0};  ///< P(P_meet), 3-D (speed unused; spec §11.9 INTERP)
 };
 
 /// The robot as seen from the person, and the two parts of the squared Mahalanobis distance.
 struct BeliefSample {
-  double u_m = 0.0;          ///< robot position along the person's axis (frame H)
-  double v_m = 0.0;          ///< robot position to the person's left (frame H)
-  double angle_rad = 0.0;    ///< Δθ = atan2(v, u) ∈ (−π, π]: 0 = straight ahead of the person
+  double u_m = 0.0;             ///< robot position along the person's axis (frame H)
+  double v_m = 0.0;             ///< robot position to the person's left (frame H)
+  double angle_rad = 0.0;       ///< Δθ = atan2(v, u) ∈ (−π, π]: 0 = straight ahead of the person
   double speed_diff_mps = 0.0;  ///< S_r − S_h
-  double d1 = 0.0;           ///< positional part u²/σx² + v²/σy²
-  double d2 = 0.0;           ///< Δθ²/σΔθ² + (S_r − S_h)²/σs²
+  double d1 = 0.0;              ///< positional part u²/σx² + v²/σy²
+  double d2 = 0.0;              ///< Δθ²/σΔθ² + (S_r − S_h)²/σs²
   double distance2() const { return d1 + d2; }
 };
 
@@ -73,11 +74,11 @@ const char* toString(Band b);
 
 /// Thresholds as "top p %" probability masses (spec §11.4) and their χ² values.
 struct BeliefThresholds {
-  double keep_mass = 0.35;      ///< keep speed inside
-  double wait_mass = 0.45;      ///< slow proportionally between keep and wait; stop beyond
-  double deviate_mass = 0.50;   ///< no deviation inside (the thesis's 3.36)
-  double passing_mass = 0.55;   ///< Case III supportive inside
-  double meeting_mass = 0.30;   ///< Case I supportive inside (3-D)
+  double keep_mass = 0.35;     ///< keep speed inside
+  double wait_mass = 0.45;     ///< slow proportionally between keep and wait; stop beyond
+  double deviate_mass = 0.50;  ///< no deviation inside (the thesis's 3.36)
+  double passing_mass = 0.55;  ///< Case III supportive inside
+  double meeting_mass = 0.30;  ///< Case I supportive inside (3-D)
   double keep() const { return chiSquaredQuantile(keep_mass, 4); }
   double wait() const { return chiSquaredQuantile(wait_mass, 4); }
   double deviate() const { return chiSquaredQuantile(deviate_mass, 4); }

@@ -22,13 +22,13 @@ namespace manava::guide {
 struct BeliefRecord {
   double t_s = 0.0;
   GuideState state = GuideState::kGuide;
-  std::string variance_set;   ///< mentor | narrow | passing
-  BeliefSample sample;        ///< with the context set
-  double d_mentor = 0.0;      ///< with the mentor set (leave-taking test)
+  std::string variance_set;  ///< mentor | narrow | passing
+  BeliefSample sample;       ///< with the context set
+  double d_mentor = 0.0;     ///< with the mentor set (leave-taking test)
   double d_resume = 0.0;
   Band band = Band::kKeep;
   bool visible = true;
-  std::string activity;       ///< while deviating: "supportive" / "suspending" (with the case), else ""
+  std::string activity;  ///< while deviating: "supportive" / "suspending" (with the case), else ""
 };
 
 /// One deviation decision with everything that produced it.
@@ -37,9 +37,9 @@ struct DeviationRecord {
   MeetingPoint meet;
   Vec2 intermediate_goal_M = Vec2::Zero();
   DeviationPlan plan;
-  std::vector<Vec2> path_M;        ///< the B-spline samples (robot → last deviation point)
+  std::vector<Vec2> path_M;            ///< the B-spline samples (robot → last deviation point)
   Vec2 final_heading = Vec2::UnitX();  ///< path direction at the last deviation point
-  double reengaged_t_s = -1.0;     ///< when this deviation ended in guide (-1: it did not)
+  double reengaged_t_s = -1.0;         ///< when this deviation ended in guide (-1: it did not)
   Vec2 person_at_reengage_M = Vec2::Zero();
 };
 
@@ -67,7 +67,8 @@ class GuideController : public navigation::RobotController {
   GuideController(GuideParams params, navigation::RuleSet rules, int person = 0);
 
   void reset(const navigation::WorldView& view, const Vec2& goal_M) override;
-  navigation::RobotCommand control(const navigation::WorldView& view, std::vector<navigation::SimEvent>& events) override;
+  navigation::RobotCommand control(const navigation::WorldView& view,
+                                   std::vector<navigation::SimEvent>& events) override;
   const std::vector<double>& planTimesMs() const override { return plan_ms_; }
   const std::vector<Vec2>& currentPath() const override { return follower_.path(); }
 
@@ -96,7 +97,7 @@ class GuideController : public navigation::RobotController {
   std::unique_ptr<navigation::GridSearch> search_;
   std::unique_ptr<StateMachine> sm_;
   PathFollower follower_;
-  std::size_t fetch_from_ = 0;   ///< path index of the last deviation point
+  std::size_t fetch_from_ = 0;  ///< path index of the last deviation point
   std::vector<Vec2> route_;
   navigation::PersonState last_seen_;
   bool ever_seen_ = false;
@@ -115,7 +116,8 @@ class WaitAndMoveController : public navigation::RobotController {
  public:
   WaitAndMoveController(GuideParams params, navigation::RuleSet rules, int person = 0, double behind_m = 2.0);
   void reset(const navigation::WorldView& view, const Vec2& goal_M) override;
-  navigation::RobotCommand control(const navigation::WorldView& view, std::vector<navigation::SimEvent>& events) override;
+  navigation::RobotCommand control(const navigation::WorldView& view,
+                                   std::vector<navigation::SimEvent>& events) override;
   const std::vector<double>& planTimesMs() const override { return plan_ms_; }
   const std::vector<Vec2>& currentPath() const override { return follower_.path(); }
   int stops() const { return stops_; }
@@ -138,7 +140,8 @@ class FollowPersonController : public navigation::RobotController {
  public:
   FollowPersonController(GuideParams params, navigation::RuleSet rules, int person = 0, double close_m = 2.5);
   void reset(const navigation::WorldView& view, const Vec2& goal_M) override;
-  navigation::RobotCommand control(const navigation::WorldView& view, std::vector<navigation::SimEvent>& events) override;
+  navigation::RobotCommand control(const navigation::WorldView& view,
+                                   std::vector<navigation::SimEvent>& events) override;
   const std::vector<double>& planTimesMs() const override { return plan_ms_; }
   const std::vector<Vec2>& currentPath() const override { return follower_.path(); }
   /// Start times of the chases.

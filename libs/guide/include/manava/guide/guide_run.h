@@ -26,25 +26,25 @@ struct GuideScenario {
   Vec2 from_M = Vec2::Zero();
   Vec2 to_M = Vec2::Zero();
   std::string person = "follow";
-  bool stochastic = false;   ///< draw the behaviour's durations/offsets from the seed
+  bool stochastic = false;  ///< draw the behaviour's durations/offsets from the seed
   double max_time_s = 150.0;
 };
 
 /// The guide metrics (docs/guide.md defines each).
 struct GuideMetrics {
-  bool goal_reached = false;          ///< robot at the goal with the person within with_person_m
+  bool goal_reached = false;  ///< robot at the goal with the person within with_person_m
   bool robot_at_goal = false;
-  int deviations = 0;                 ///< deviation decisions (guide: entries to deviate; chaser: chases)
-  int unnecessary_deviations = -1;    ///< of those, started while the person was committed (-1: no ground truth)
-  int waits = 0;                      ///< stops (guide: entries to wait; wait-and-move: stops)
-  int leave_episodes = 0;             ///< ground-truth leave-takings that took the person out of the belief
-  int reengaged = 0;                  ///< of those, followed by re-engagement
-  double time_to_reengage_s = -1.0;   ///< mean over re-engaged episodes (-1: none)
+  int deviations = 0;                   ///< deviation decisions (guide: entries to deviate; chaser: chases)
+  int unnecessary_deviations = -1;      ///< of those, started while the person was committed (-1: no ground truth)
+  int waits = 0;                        ///< stops (guide: entries to wait; wait-and-move: stops)
+  int leave_episodes = 0;               ///< ground-truth leave-takings that took the person out of the belief
+  int reengaged = 0;                    ///< of those, followed by re-engagement
+  double time_to_reengage_s = -1.0;     ///< mean over re-engaged episodes (-1: none)
   double meeting_point_error_m = -1.0;  ///< guide: mean |predicted P_meet − person at re-engagement| (-1: none)
   double total_time_s = 0.0;
-  double direct_time_s = 0.0;         ///< shortest path length / nominal speed
-  double time_ratio = 0.0;            ///< total / direct
-  bool broke_off = false;             ///< the guide ended the tour (break)
+  double direct_time_s = 0.0;  ///< shortest path length / nominal speed
+  double time_ratio = 0.0;     ///< total / direct
+  bool broke_off = false;      ///< the guide ended the tour (break)
   double min_person_distance_m = 0.0;
 };
 
@@ -53,13 +53,13 @@ struct GuideRun {
   std::string person;
   std::uint64_t seed = 1;
   navigation::SimResult sim;
-  std::vector<StateChange> states;            ///< guide only
-  std::vector<BeliefRecord> belief;           ///< guide only
+  std::vector<StateChange> states;                 ///< guide only
+  std::vector<BeliefRecord> belief;                ///< guide only
   std::vector<DeviationRecord> deviation_records;  ///< guide only
-  std::vector<std::pair<double, Vec2>> searches;  ///< guide only: (t, last seen place)
-  std::vector<double> chase_starts;           ///< follow-the-person only
-  std::vector<PhaseRecord> person_phases;     ///< ground truth (behaviours only)
-  std::vector<Vec2> route_M;                  ///< the first planned route
+  std::vector<std::pair<double, Vec2>> searches;   ///< guide only: (t, last seen place)
+  std::vector<double> chase_starts;                ///< follow-the-person only
+  std::vector<PhaseRecord> person_phases;          ///< ground truth (behaviours only)
+  std::vector<Vec2> route_M;                       ///< the first planned route
   GuideMetrics metrics;
 };
 
@@ -90,17 +90,17 @@ struct SuiteRow {
 struct SuiteSummary {
   ControllerKind kind = ControllerKind::kGuide;
   int runs = 0;
-  int unnecessary_deviations = 0;          ///< total over all runs
+  int unnecessary_deviations = 0;  ///< total over all runs
   int deviations = 0;
   int waits = 0;
   int leave_episodes = 0;
   int reengaged = 0;
-  double mean_time_to_reengage_s = -1.0;   ///< over re-engaged episodes
+  double mean_time_to_reengage_s = -1.0;  ///< over re-engaged episodes
   double mean_meeting_point_error_m = -1.0;
   int goal_with_person = 0;
-  int goal_with_person_possible = 0;       ///< runs whose behaviour returns (all but leave_for_good)
-  double mean_time_ratio = -1.0;           ///< over runs that reached the goal with the person
-  int broke_off_leave_for_good = 0;        ///< leave_for_good runs that ended politely
+  int goal_with_person_possible = 0;  ///< runs whose behaviour returns (all but leave_for_good)
+  double mean_time_ratio = -1.0;      ///< over runs that reached the goal with the person
+  int broke_off_leave_for_good = 0;   ///< leave_for_good runs that ended politely
   int leave_for_good_runs = 0;
 };
 

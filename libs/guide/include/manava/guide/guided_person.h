@@ -30,9 +30,9 @@ struct PersonPhase {
   std::string name;
   Vec2 offset = Vec2(-1.3, 0.0);
   double blend_s = 0.0;
-  double duration_s = 1e9;      ///< kGoto ends on arrival
-  double speed_mps = 1.3;       ///< speed cap
-  bool committed = true;        ///< ground truth: still committed to the guiding (for metrics)
+  double duration_s = 1e9;  ///< kGoto ends on arrival
+  double speed_mps = 1.3;   ///< speed cap
+  bool committed = true;    ///< ground truth: still committed to the guiding (for metrics)
 };
 
 /// Ground-truth timeline entry.

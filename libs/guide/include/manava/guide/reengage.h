@@ -33,8 +33,7 @@ std::vector<Vec2> predictPerson(const navigation::PersonState& person, const nav
 /// First t with L_R(t) / v_robot <= t, L_R the robot's free-path length to h(t) (straight when
 /// free at the robot radius, else A*). `search` provides the grid and the A*.
 MeetingPoint predictMeetingPoint(const navigation::PersonState& person, const Vec2& robot_M, double robot_speed_mps,
-                                 navigation::GridSearch& search, const GuideParams& params,
-                                 double robot_radius_m);
+                                 navigation::GridSearch& search, const GuideParams& params, double robot_radius_m);
 
 /// P_IG: the goal when visible from P_meet, else the farthest point of the route P_meet → goal
 /// visible from P_meet. `route_M` is that route (any polyline from P_meet to the goal).
@@ -51,10 +50,10 @@ Region regionOf(const Vec2& meet_M, double heading_rad, const Vec2& q_M);
 struct DeviationPlan {
   Region robot_region = Region::kBackLeft;
   Region goal_region = Region::kFrontLeft;
-  int goal_side = 1;                    ///< +1: P_IG on the person's left, -1: right
-  std::vector<std::string> names;       ///< e.g. {"P1", "P3"}
-  std::vector<Vec2> points_M;           ///< P_Dev, in order, frame M
-  std::string rule;                     ///< which branch of the tree decided
+  int goal_side = 1;               ///< +1: P_IG on the person's left, -1: right
+  std::vector<std::string> names;  ///< e.g. {"P1", "P3"}
+  std::vector<Vec2> points_M;      ///< P_Dev, in order, frame M
+  std::string rule;                ///< which branch of the tree decided
 };
 
 /// The region decision tree (docs/guide.md): pass on the P_IG side of the person through its
@@ -71,7 +70,7 @@ class ClampedBSpline {
  public:
   /// @throws std::invalid_argument for fewer than 2 points, repeated points or zero directions.
   ClampedBSpline(const std::vector<Vec2>& points, const Vec2& start_dir, const Vec2& end_dir);
-  Vec2 position(double u) const;     ///< u ∈ [0, 1]
+  Vec2 position(double u) const;  ///< u ∈ [0, 1]
   Vec2 derivative(double u) const;
   std::vector<Vec2> sample(double step_m) const;  ///< about every step_m of chord length
   const std::vector<Vec2>& controlPoints() const { return ctrl_; }
@@ -90,14 +89,14 @@ enum class Activity { kSupportive, kSuspending };
 const char* toString(Activity a);
 
 struct ActivityInput {
-  double d_context = 0.0;        ///< D (4-D) with the context variance set now
-  double d_context_before = 0.0; ///< … trend_window_s ago
-  double d_passing = 0.0;        ///< D with the passing set
-  double d_meeting = 0.0;        ///< 3-D distance of P_n_meet to P_meet now
+  double d_context = 0.0;         ///< D (4-D) with the context variance set now
+  double d_context_before = 0.0;  ///< … trend_window_s ago
+  double d_passing = 0.0;         ///< D with the passing set
+  double d_meeting = 0.0;         ///< 3-D distance of P_n_meet to P_meet now
   double d_meeting_before = 0.0;
-  double robot_angle_rad = 0.0;  ///< Δθ of the robot in the person's frame
-  double heading_diff_rad = 0.0; ///< person heading − robot heading
-  double lateral_m = 0.0;        ///< robot's lateral offset in the person's frame
+  double robot_angle_rad = 0.0;   ///< Δθ of the robot in the person's frame
+  double heading_diff_rad = 0.0;  ///< person heading − robot heading
+  double lateral_m = 0.0;         ///< robot's lateral offset in the person's frame
   bool person_moving = false;
 };
 

@@ -23,19 +23,19 @@ std::optional<GuideState> guideStateFromString(const std::string& s);
 
 /// Conditions the controller evaluates every cycle (docs/guide.md lists their definitions).
 enum class Trigger {
-  kAlways,           ///< true (use with after_s for plain timeouts)
-  kInKeepBand,       ///< D (context set) below the keep threshold
-  kInSlowBand,       ///< D between keep and wait thresholds
-  kBeliefStop,       ///< D at or beyond the wait threshold, or the slowed speed below the floor
-  kResumeOk,         ///< D with the tightened resume set below the wait threshold
-  kLeaveTaking,      ///< D (mentor set) beyond the deviation threshold, person walking, not closing in
-  kPersonLost,       ///< the guided person is not visible
-  kPersonSeen,       ///< the guided person is visible
-  kReengaged,        ///< D (context set) below the wait threshold while deviating
-  kSuspending,       ///< the person's activity is classified suspending (Case I/II/III)
-  kAtLastSeen,       ///< searching: at the last seen place (or stuck) and the person still unseen
-  kDisengaged,       ///< not guiding (wait/deviate/search); holds across those states
-  kGoalReached,      ///< the robot is at the goal
+  kAlways,       ///< true (use with after_s for plain timeouts)
+  kInKeepBand,   ///< D (context set) below the keep threshold
+  kInSlowBand,   ///< D between keep and wait thresholds
+  kBeliefStop,   ///< D at or beyond the wait threshold, or the slowed speed below the floor
+  kResumeOk,     ///< D with the tightened resume set below the wait threshold
+  kLeaveTaking,  ///< D (mentor set) beyond the deviation threshold, person walking, not closing in
+  kPersonLost,   ///< the guided person is not visible
+  kPersonSeen,   ///< the guided person is visible
+  kReengaged,    ///< D (context set) below the wait threshold while deviating
+  kSuspending,   ///< the person's activity is classified suspending (Case I/II/III)
+  kAtLastSeen,   ///< searching: at the last seen place (or stuck) and the person still unseen
+  kDisengaged,   ///< not guiding (wait/deviate/search); holds across those states
+  kGoalReached,  ///< the robot is at the goal
 };
 inline constexpr int kTriggerCount = 13;
 const char* toString(Trigger t);
@@ -67,12 +67,12 @@ struct GuideParams {
   double trend_window_s = 0.5;         ///< "decreasing" compares with the value this long ago
   double prediction_horizon_s = 8.0;   ///< meeting-point prediction horizon
   double prediction_step_s = 0.25;
-  double side_offset_m = 1.1;          ///< P1/P2: lateral offset of the accompanying points
-  double side_ahead_m = 0.4;           ///< P1/P2: how far ahead of the person
-  double front_offset_m = 1.8;         ///< P0: front (following-region) point
-  double exit_offset_m = 1.5;          ///< P3: exit point from the goal-side point toward P_IG
-  double last_seen_radius_m = 0.6;     ///< search: "at the last seen place"
-  double with_person_m = 3.5;          ///< goal reached *with* the person: person within this
+  double side_offset_m = 1.1;       ///< P1/P2: lateral offset of the accompanying points
+  double side_ahead_m = 0.4;        ///< P1/P2: how far ahead of the person
+  double front_offset_m = 1.8;      ///< P0: front (following-region) point
+  double exit_offset_m = 1.5;       ///< P3: exit point from the goal-side point toward P_IG
+  double last_seen_radius_m = 0.6;  ///< search: "at the last seen place"
+  double with_person_m = 3.5;       ///< goal reached *with* the person: person within this
   double goal_tolerance_m = 0.3;
   std::vector<Transition> transitions;
 

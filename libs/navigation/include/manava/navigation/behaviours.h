@@ -40,13 +40,13 @@ class ReplayBehaviour : public PersonBehaviour {
 struct SocialForceParams {
   double desired_speed_mps = 1.0;
   double relaxation_s = 0.5;
-  double person_strength = 2.1;     ///< A, m/s²
-  double person_range_m = 0.3;      ///< B
-  double robot_strength = 3.0;      ///< the explicit reaction-to-robot term
+  double person_strength = 2.1;  ///< A, m/s²
+  double person_range_m = 0.3;   ///< B
+  double robot_strength = 3.0;   ///< the explicit reaction-to-robot term
   double robot_range_m = 0.4;
   double wall_strength = 5.0;
   double wall_range_m = 0.15;
-  double noise_mps2 = 0.05;         ///< small seeded random force
+  double noise_mps2 = 0.05;  ///< small seeded random force
   double max_speed_factor = 1.3;
 };
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <optional>
 
-#include "manava/navigation/social_planner.h"
 #include "manava/navigation/simulator.h"
+#include "manava/navigation/social_planner.h"
 
 namespace manava::navigation {
 
@@ -18,36 +18,38 @@ namespace manava::navigation {
 /// walls. The tracking command passes unchanged when its rollout keeps `comfort_gap_m`; otherwise
 /// the cheapest admissible sample (closest to the tracking command, larger gaps preferred) is
 /// taken; when no sample is admissible the one that is not itself driving into the person at
-/// contact, then whose contact comes latest, then with the largest final gap, is taken — stopping, swerving or backing off from a person who walks at the robot
-/// (replayed people do not react). Gaps are body to body: centre distance minus both radii.
+/// contact, then whose contact comes latest, then with the largest final gap, is taken — stopping, swerving or backing
+/// off from a person who walks at the robot (replayed people do not react). Gaps are body to body: centre distance
+/// minus both radii.
 struct SafetyParams {
-  bool enabled = true;               ///< the social robot only; baselines keep the plain stop rule
-  double activation_gap_m = 5.0;     ///< people farther (gap) than this are ignored
-  double horizon_s = 3.0;            ///< rollout length against people
-  double wall_horizon_s = 1.0;       ///< rollout length against walls (the path itself is collision-free)
+  bool enabled = true;            ///< the social robot only; baselines keep the plain stop rule
+  double activation_gap_m = 5.0;  ///< people farther (gap) than this are ignored
+  double horizon_s = 3.0;         ///< rollout length against people
+  double wall_horizon_s = 1.0;    ///< rollout length against walls (the path itself is collision-free)
   double rollout_dt_s = 0.1;
-  double contact_gap_m = 0.1;        ///< a rollout collides when a gap falls below this
-  double comfort_gap_m = 0.6;        ///< the tracking command is kept when its gaps stay above this
-  int speed_samples = 6;             ///< forward speeds in [0, RobotParams::max_speed_mps]
-  int turn_samples = 9;              ///< turn rates in [-max, max]
-  double reverse_speed_mps = 0.3;    ///< backing-off speed (also limited by RobotParams::max_reverse_speed_mps)
-  double turn_weight = 0.3;          ///< cost per rad/s of turn-rate change vs the tracking command
-  double gap_weight = 3.0;           ///< cost per metre that the smallest gap lacks to comfort_gap_m
-  double closing_speed_mps = 0.1;    ///< fallback: contacts where the robot closes faster than this rank last
+  double contact_gap_m = 0.1;      ///< a rollout collides when a gap falls below this
+  double comfort_gap_m = 0.6;      ///< the tracking command is kept when its gaps stay above this
+  int speed_samples = 6;           ///< forward speeds in [0, RobotParams::max_speed_mps]
+  int turn_samples = 9;            ///< turn rates in [-max, max]
+  double reverse_speed_mps = 0.3;  ///< backing-off speed (also limited by RobotParams::max_reverse_speed_mps)
+  double turn_weight = 0.3;        ///< cost per rad/s of turn-rate change vs the tracking command
+  double gap_weight = 3.0;         ///< cost per metre that the smallest gap lacks to comfort_gap_m
+  double closing_speed_mps = 0.1;  ///< fallback: contacts where the robot closes faster than this rank last
 };
 
 /// Timing and tracking settings of the controllers.
 struct ControllerParams {
-  double check_period_s = 0.2;       ///< how often the path is checked against people
+  double check_period_s = 0.2;  ///< how often the path is checked against people
   double min_replan_interval_s = 0.5;
-  double lookahead_m = 0.5;          ///< pure-pursuit lookahead
-  double turn_gain = 2.5;            ///< w = gain * heading error
-  double deviation_replan_m = 0.6;   ///< replan when the robot is this far off its path
-  double reactive_horizon_s = 4.0;   ///< PRR: look-ahead for point collisions
+  double lookahead_m = 0.5;         ///< pure-pursuit lookahead
+  double turn_gain = 2.5;           ///< w = gain * heading error
+  double deviation_replan_m = 0.6;  ///< replan when the robot is this far off its path
+  double reactive_horizon_s = 4.0;  ///< PRR: look-ahead for point collisions
   double reactive_collision_margin_m = 0.1;
-  double safety_stop_margin_m = 0.1; ///< baselines: stop when a person's body is this close ahead (the social robot uses `safety`)
+  double safety_stop_margin_m =
+      0.1;  ///< baselines: stop when a person's body is this close ahead (the social robot uses `safety`)
   double plan_deadline_s = 0.5;
-  SafetyParams safety;               ///< local safety layer (social robot)
+  SafetyParams safety;  ///< local safety layer (social robot)
 };
 
 /// One controller class for the four planners (PlannerKind), so every robot in a comparison

@@ -13,10 +13,10 @@ namespace manava::navigation {
 
 /// Counters of a GoalCostField (benchmarks and tests read them).
 struct CostFieldStats {
-  int builds = 0;          ///< full Dijkstra runs from a goal
-  int reuses = 0;          ///< queries answered by descent on a cached field
-  int rejected = 0;        ///< cached field refused: its path met a cell blocked since it was built
-  int mask_updates = 0;    ///< traversability re-derived after a structure revision change
+  int builds = 0;        ///< full Dijkstra runs from a goal
+  int reuses = 0;        ///< queries answered by descent on a cached field
+  int rejected = 0;      ///< cached field refused: its path met a cell blocked since it was built
+  int mask_updates = 0;  ///< traversability re-derived after a structure revision change
 };
 
 /// Shortest 8-connected paths to a fixed goal, cached.
@@ -71,10 +71,10 @@ class GoalCostField {
   bool have_mask_ = false;
   std::uint64_t revision_ = 0;
   double inflation_m_ = -1.0;
-  std::vector<std::int32_t> cost_;   ///< in units of 1/70 cell, kUnreached when not reached
-  std::vector<std::int32_t> next_;   ///< neighbour one step closer to the goal
+  std::vector<std::int32_t> cost_;  ///< in units of 1/70 cell, kUnreached when not reached
+  std::vector<std::int32_t> next_;  ///< neighbour one step closer to the goal
   int goal_idx_ = -1;
-  int settled_ = 0;                  ///< cells settled by the last build
+  int settled_ = 0;  ///< cells settled by the last build
   // Scratch of the start-escape search.
   std::vector<std::int32_t> local_g_;
   std::vector<std::int32_t> local_parent_;

@@ -13,9 +13,9 @@ namespace manava::navigation {
 
 /// Counts of the thesis's event types and their weighted sum (spec §10.3).
 struct DiscomfortBreakdown {
-  int physical = 0;      ///< I: entries into personal/intimate space
-  int unexpected = 0;    ///< II: appearing inside personal space from an unseen position
-  int unintuitive = 0;   ///< III: passing on the wrong side within the social region
+  int physical = 0;     ///< I: entries into personal/intimate space
+  int unexpected = 0;   ///< II: appearing inside personal space from an unseen position
+  int unintuitive = 0;  ///< III: passing on the wrong side within the social region
   double weighted_physical = 0.0;
   double weighted_unexpected = 0.0;
   double weighted_unintuitive = 0.0;
@@ -24,23 +24,23 @@ struct DiscomfortBreakdown {
 
 struct Metrics {
   bool success = false;
-  int collisions = 0;                ///< contact episodes with people or static obstacles
-  double time_to_goal_s = 0.0;       ///< run time (max time when not reached)
+  int collisions = 0;           ///< contact episodes with people or static obstacles
+  double time_to_goal_s = 0.0;  ///< run time (max time when not reached)
   double path_length_m = 0.0;
-  double shortest_length_m = 0.0;    ///< plain A* (string-pulled) from start to goal
-  double path_ratio = 0.0;           ///< path_length / shortest_length
+  double shortest_length_m = 0.0;       ///< plain A* (string-pulled) from start to goal
+  double path_ratio = 0.0;              ///< path_length / shortest_length
   double min_person_distance_m = 0.0;   ///< centre to centre, over the run (inf without people)
   double mean_person_distance_m = 0.0;  ///< mean over steps of the closest person's distance
   double intimate_time_s = 0.0;
-  double personal_time_s = 0.0;      ///< inside personal (not intimate) space
-  double social_time_s = 0.0;        ///< inside social (not personal) space
-  int passes = 0;                    ///< passes of moving people within their social region
+  double personal_time_s = 0.0;  ///< inside personal (not intimate) space
+  double social_time_s = 0.0;    ///< inside social (not personal) space
+  int passes = 0;                ///< passes of moving people within their social region
   int correct_side_passes = 0;
-  double min_lateral_pass_m = 0.0;   ///< smallest |lateral offset| at a pass (0 without passes)
+  double min_lateral_pass_m = 0.0;  ///< smallest |lateral offset| at a pass (0 without passes)
   double mean_lateral_pass_m = 0.0;
-  int narrow_crossings = 0;          ///< narrow/door/corridor IBLs crossed by the robot
-  double right_half_share = 0.0;     ///< share of them crossed in the traffic-side half (1 without crossings)
-  double signalling_distance_m = 0.0;   ///< mean robot–person distance at side decisions (0 without)
+  int narrow_crossings = 0;            ///< narrow/door/corridor IBLs crossed by the robot
+  double right_half_share = 0.0;       ///< share of them crossed in the traffic-side half (1 without crossings)
+  double signalling_distance_m = 0.0;  ///< mean robot–person distance at side decisions (0 without)
   int surprise_events = 0;
   double mean_jerk_mps3 = 0.0;
   double path_irregularity_rad_per_m = 0.0;

@@ -16,7 +16,7 @@ struct PersonState {
   Vec2 p_M = Vec2::Zero();
   Vec2 v_M = Vec2::Zero();  ///< m/s
   double facing_rad = 0.0;
-  double radius_m = 0.25;   ///< body disc
+  double radius_m = 0.25;  ///< body disc
   /// Direction of motion when moving faster than `moving_mps`, else the facing direction.
   double heading(double moving_mps = 0.2) const;
   bool moving(double moving_mps = 0.2) const { return v_M.norm() >= moving_mps; }
@@ -52,10 +52,10 @@ std::vector<Track> placeTracks(const std::vector<Track>& tracks, const TrackPlac
 
 /// A group (spec §8): members within personal distance of another with agreeing speed and heading.
 struct PersonGroup {
-  std::vector<int> members;   ///< indices into the people list
+  std::vector<int> members;  ///< indices into the people list
   Vec2 centre_M = Vec2::Zero();
   Vec2 v_M = Vec2::Zero();
-  double heading_rad = 0.0;   ///< circular mean of member headings
+  double heading_rad = 0.0;  ///< circular mean of member headings
   /// Regions enlarged by the spread (spec §8): fronts/backs by the farthest member distance,
   /// each side by the farthest lateral offset of a member on that side.
   RegionShape personal;

@@ -48,8 +48,8 @@ struct ProximityParams {
 
 /// The robot's body and motion limits (spec §13 "Robot state"; speed range 0.5–1 m/s, §15).
 struct RobotParams {
-  double radius_m = 0.3;        ///< disc footprint
-  double margin_m = 0.1;        ///< safety margin added to C-rule distances
+  double radius_m = 0.3;  ///< disc footprint
+  double margin_m = 0.1;  ///< safety margin added to C-rule distances
   double nominal_speed_mps = 0.7;
   double max_speed_mps = 1.0;
   double max_accel_mps2 = 1.0;
@@ -59,7 +59,7 @@ struct RobotParams {
 
 /// Group detection (spec §8; thresholds are GAPs, INTERP values).
 struct GroupParams {
-  double link_distance_m = 1.2;   ///< each member within personal space of another
+  double link_distance_m = 1.2;  ///< each member within personal space of another
   double max_speed_diff_mps = 0.3;
   double max_heading_diff_deg = 30.0;
   double moving_speed_mps = 0.2;  ///< slower counts as standing
@@ -87,13 +87,14 @@ struct RuleSet {
   ProximityParams proximity;
   GroupParams groups;
   StructureParams structure;
-  double s1_fraction = 0.75;        ///< S.1 target along the IBL from its left end: middle of the right half (spec §9.2)
-  double s4_clearance_m = 1.2;      ///< S.4: distance kept from an occluding corner (personal-space front, spec §9.2 INTERP)
-  double pass_margin_m = 0.15;      ///< extra lateral room beyond personal space + robot radius when passing
-  double trigger_range_m = 8.0;     ///< humans farther than this are not reasoned about (spec §6 GAP → INTERP 5–8 m)
+  double s1_fraction = 0.75;  ///< S.1 target along the IBL from its left end: middle of the right half (spec §9.2)
+  double s4_clearance_m =
+      1.2;  ///< S.4: distance kept from an occluding corner (personal-space front, spec §9.2 INTERP)
+  double pass_margin_m = 0.15;   ///< extra lateral room beyond personal space + robot radius when passing
+  double trigger_range_m = 8.0;  ///< humans farther than this are not reasoned about (spec §6 GAP → INTERP 5–8 m)
   double prediction_horizon_s = 10.0;  ///< linear prediction horizon
-  int max_static_iterations = 6;    ///< cap of the IBL fixed point (the thesis converged in 2–3)
-  int max_dynamic_iterations = 6;   ///< cap of Algorithm .3 rounds
+  int max_static_iterations = 6;       ///< cap of the IBL fixed point (the thesis converged in 2–3)
+  int max_dynamic_iterations = 6;      ///< cap of Algorithm .3 rounds
   DiscomfortWeights weights = kThesisWeights;
 
   double d1() const { return 2.0 * (robot.radius_m + robot.margin_m); }

@@ -21,7 +21,7 @@ struct PersonSpec {
   std::vector<Vec2> waypoints_M;  ///< scripted / social-force goals
   double speed_mps = 1.0;
   double start_s = 0.0;
-  Track track;                    ///< replay (placed on the map)
+  Track track;  ///< replay (placed on the map)
 };
 
 struct Scenario {

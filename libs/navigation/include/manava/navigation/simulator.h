@@ -36,7 +36,7 @@ struct RobotCommand {
 /// One event of a run (planner events, detections, collisions), for JSON and metrics.
 struct SimEvent {
   double t_s = 0.0;
-  std::string type;    ///< replan, side_chosen, wait, obstacle_detected, collision, goal_reached …
+  std::string type;  ///< replan, side_chosen, wait, obstacle_detected, collision, goal_reached …
   std::string reason;
   int person = -1;
   std::string side;
@@ -47,13 +47,13 @@ struct SimEvent {
 struct WorldView {
   double t_s = 0.0;
   double dt_s = 0.1;
-  const OccupancyGrid& known_map;   ///< the robot's map (includes discovered obstacles)
-  const Structure& structure;       ///< structure of known_map
-  const OccupancyGrid& true_map;    ///< ground truth, for people and collisions
+  const OccupancyGrid& known_map;  ///< the robot's map (includes discovered obstacles)
+  const Structure& structure;      ///< structure of known_map
+  const OccupancyGrid& true_map;   ///< ground truth, for people and collisions
   const RobotState& robot;
-  std::span<const PersonState> people;      ///< every active person, true state
-  std::span<const std::uint8_t> visible;    ///< per person: seen by the robot this step
-  bool map_changed = false;                 ///< an obstacle was discovered this step
+  std::span<const PersonState> people;    ///< every active person, true state
+  std::span<const std::uint8_t> visible;  ///< per person: seen by the robot this step
+  bool map_changed = false;               ///< an obstacle was discovered this step
 };
 
 /// Moves one person. Implementations: ScriptedBehaviour, ReplayBehaviour, SocialForceBehaviour;
@@ -86,7 +86,7 @@ struct SimConfig {
   double dt_s = 0.1;
   double max_time_s = 90.0;
   double goal_tolerance_m = 0.3;
-  double sensing_range_m = 10.0;   ///< robot sees people and obstacles this far, with line of sight
+  double sensing_range_m = 10.0;  ///< robot sees people and obstacles this far, with line of sight
   std::uint64_t seed = 1;
 };
 

@@ -31,16 +31,16 @@ struct Crossing {
   Vec2 right_end_M = Vec2::Zero();  ///< E_R
   double s_m = 0.0;                 ///< crossing point distance from E_L along the IBL
   CrossingLabel label = CrossingLabel::kWide;
-  bool processed = false;           ///< moved by a static rule; a fixed milestone afterwards
-  std::string rule;                 ///< rule that moved it last ("S1", "C2", "S4")
+  bool processed = false;  ///< moved by a static rule; a fixed milestone afterwards
+  std::string rule;        ///< rule that moved it last ("S1", "C2", "S4")
 };
 
 /// A diagnostic event of a planning call (spec §13 outputs).
 struct PlanEvent {
-  std::string type;     ///< "replan", "side_chosen", "wait", "c3_blocked"
-  std::string reason;   ///< personal_space | wrong_side | group | obstacle | S2 | S3 | P3 | C1 | detour
-  int person = -1;      ///< person id (or first member of a group)
-  std::string side;     ///< "left" / "right" of the person, when relevant
+  std::string type;         ///< "replan", "side_chosen", "wait", "c3_blocked"
+  std::string reason;       ///< personal_space | wrong_side | group | obstacle | S2 | S3 | P3 | C1 | detour
+  int person = -1;          ///< person id (or first member of a group)
+  std::string side;         ///< "left" / "right" of the person, when relevant
   double distance_m = 0.0;  ///< robot–person distance when decided
 };
 
@@ -60,9 +60,9 @@ struct PlanRequest {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoPath;
-  std::vector<Vec2> milestones_M;   ///< the final ordered milestones (start … goal)
-  std::vector<Vec2> path_M;         ///< the smooth path sampled about every 5 cm
-  std::vector<Crossing> crossings;  ///< of the last static iteration
+  std::vector<Vec2> milestones_M;          ///< the final ordered milestones (start … goal)
+  std::vector<Vec2> path_M;                ///< the smooth path sampled about every 5 cm
+  std::vector<Crossing> crossings;         ///< of the last static iteration
   std::vector<Vec2> dynamic_milestones_M;  ///< FM_D: milestones added for people
   std::vector<PlanEvent> events;
   int static_iterations = 0;

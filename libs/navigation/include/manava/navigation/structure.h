@@ -20,13 +20,13 @@ const char* toString(IblKind k);
 /// defaults are the spec §2.2/§2.3 interpretations, documented per field.
 struct StructureParams {
   double ic_angle_tolerance_deg = 20.0;  ///< |∠P1 C P2 − 180°| bound for an interesting cell (spec §2.2 step 3: 10–20°)
-  double voronoi_min_angle_deg = 90.0;   ///< two nearest sites count as "different" beyond this angle (spec §2.2 step 2)
-  double ibl_spacing_m = 0.6;            ///< thinning: no two IBL midpoints closer than this (spec §2.2 step 5)
-  double narrow_width_m = 2.5;           ///< T_narrow: IBLs shorter than this are narrow (spec §2.3, GAP → 2.5 m)
-  double corridor_min_length_m = 3.0;    ///< L_min: a run of parallel narrow IBLs this long is a corridor
-  double corridor_parallel_deg = 15.0;   ///< IBLs of one corridor differ by less than this in direction
-  double door_probe_m = 1.0;             ///< a door has wide space this far on both sides
-  double corner_window_m = 0.25;         ///< half-size of the window that tests an IBL end for a convex (occluding) corner
+  double voronoi_min_angle_deg = 90.0;  ///< two nearest sites count as "different" beyond this angle (spec §2.2 step 2)
+  double ibl_spacing_m = 0.6;           ///< thinning: no two IBL midpoints closer than this (spec §2.2 step 5)
+  double narrow_width_m = 2.5;          ///< T_narrow: IBLs shorter than this are narrow (spec §2.3, GAP → 2.5 m)
+  double corridor_min_length_m = 3.0;   ///< L_min: a run of parallel narrow IBLs this long is a corridor
+  double corridor_parallel_deg = 15.0;  ///< IBLs of one corridor differ by less than this in direction
+  double door_probe_m = 1.0;            ///< a door has wide space this far on both sides
+  double corner_window_m = 0.25;  ///< half-size of the window that tests an IBL end for a convex (occluding) corner
 };
 
 /// Distance of every cell to the nearest blocked cell and that cell (the "site").
@@ -36,7 +36,7 @@ struct DistanceField {
   int width = 0;
   int height = 0;
   double resolution = 0.05;
-  std::vector<float> dist_m;   ///< metres from the cell centre to the nearest site centre; 0 on blocked cells
+  std::vector<float> dist_m;       ///< metres from the cell centre to the nearest site centre; 0 on blocked cells
   std::vector<std::int32_t> site;  ///< index of the nearest blocked cell, -1 when the grid has none
 };
 
@@ -47,21 +47,21 @@ struct Ibl {
   Vec2 p1_M = Vec2::Zero();
   Vec2 p2_M = Vec2::Zero();
   Vec2 mid_M = Vec2::Zero();
-  double length_m = 0.0;        ///< the local clearance (spec §2.1)
+  double length_m = 0.0;  ///< the local clearance (spec §2.1)
   IblKind kind = IblKind::kWide;
   bool p1_convex_corner = false;  ///< end P1 lies on a convex (occluding) wall corner (for S.4)
   bool p2_convex_corner = false;
-  int component = -1;            ///< id of the corridor run this IBL belongs to (kCorridor only)
+  int component = -1;  ///< id of the corridor run this IBL belongs to (kCorridor only)
 };
 
 /// Everything the planner needs about the static environment.
 /// Invalidated (must be rebuilt or updated) when the grid changes.
 struct Structure {
   DistanceField field;
-  std::vector<std::uint8_t> voronoi;  ///< 1 for Voronoi cells, per grid index
+  std::vector<std::uint8_t> voronoi;      ///< 1 for Voronoi cells, per grid index
   std::vector<std::uint8_t> interesting;  ///< 1 for interesting cells
   std::vector<Ibl> ibls;
-  std::vector<std::int32_t> ibl_at;   ///< IBL id rasterized per cell (4-connected lines), -1 elsewhere
+  std::vector<std::int32_t> ibl_at;  ///< IBL id rasterized per cell (4-connected lines), -1 elsewhere
   StructureParams params;
   /// Process-unique stamp, renewed by buildStructure and by every updateStructureLocal; caches
   /// derived from the structure (GoalCostField) compare it. Copies share it (same content).

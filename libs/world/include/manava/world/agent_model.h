@@ -19,7 +19,7 @@ enum class AgentKind { Human, Robot };
 
 /// One arm: reach is measured from the shoulder; the hand link is the tool point.
 struct Arm {
-  std::string side;         ///< "right" or "left"
+  std::string side;  ///< "right" or "left"
   int shoulder_link = -1;
   int hand_link = -1;
   std::vector<int> joints;  ///< movable joints from shoulder to hand, in order
@@ -34,12 +34,12 @@ struct AgentSemantics {
   double fov_h = deg2rad(60);    ///< horizontal field of view (rad)
   double fov_v = deg2rad(45);    ///< vertical field of view (rad)
   std::vector<Arm> arms;
-  int neck_pan = -1;     ///< joint turning the head left/right (+ = left), -1 if none
-  int neck_tilt = -1;    ///< joint tilting the head (+ = down), -1 if none
-  int torso_yaw = -1;    ///< joint turning the torso (+ = left), -1 if none
-  int torso_lean = -1;   ///< joint leaning the torso forward (+ = forward), -1 if it cannot lean
+  int neck_pan = -1;    ///< joint turning the head left/right (+ = left), -1 if none
+  int neck_tilt = -1;   ///< joint tilting the head (+ = down), -1 if none
+  int torso_yaw = -1;   ///< joint turning the torso (+ = left), -1 if none
+  int torso_lean = -1;  ///< joint leaning the torso forward (+ = forward), -1 if it cannot lean
   bool mobile_base = true;
-  bool can_stand = false;           ///< can change between sitting/crouching and standing
+  bool can_stand = false;  ///< can change between sitting/crouching and standing
   std::string gripper = "none";
   std::vector<int> upper_torso_links;  ///< links checked for the "upper torso vs environment" test
   /// Named postures ("sitting", "standing", "crouching") as joint-name -> value presets.

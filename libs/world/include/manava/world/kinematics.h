@@ -74,8 +74,7 @@ class KinematicModel {
 
 /// World poses of every link, X_WL[i] for link i, given the base pose X_WB (pose of the root link)
 /// and configuration q (size dof()). O(links). `out` is resized on the first call only.
-void forwardKinematics(const KinematicModel& model, const Pose& X_WB, const Eigen::VectorXd& q,
-                       std::vector<Pose>& out);
+void forwardKinematics(const KinematicModel& model, const Pose& X_WB, const Eigen::VectorXd& q, std::vector<Pose>& out);
 
 /// Builds a model from URDF text. `source` names the file in messages; mesh file names are
 /// resolved relative to `mesh_base` (package:// prefixes are stripped to a path under it).

@@ -32,11 +32,11 @@ struct EntityProperties {
 struct Entity {
   std::string name;
   EntityKind kind = EntityKind::Object;
-  Shape shape = Box{};     ///< the object's shape (unused for agents: their bodies are links)
+  Shape shape = Box{};  ///< the object's shape (unused for agents: their bodies are links)
   Pose X_WE = Pose::Identity();
   EntityProperties props;
-  AgentId agent;           ///< valid for agents only
-  SourceLocation where;    ///< where it was declared, for messages
+  AgentId agent;         ///< valid for agents only
+  SourceLocation where;  ///< where it was declared, for messages
 };
 
 /// Per-agent effort caps as written in the scene; the perspective layer parses the names.
@@ -55,7 +55,7 @@ struct Agent {
   std::string posture;           ///< "sitting", "standing", … or empty
   double height = 0.0;           ///< stature for humans (m), 0 for robots
   EffortCaps max_effort;
-  std::vector<Pose> X_WL;        ///< world pose of every link (kept current by Scene)
+  std::vector<Pose> X_WL;  ///< world pose of every link (kept current by Scene)
 
   bool isHuman() const { return model && model->semantics.kind == AgentKind::Human; }
 };
@@ -63,8 +63,8 @@ struct Agent {
 /// A rigid piece of geometry in the world: an object's shape or one geometry of an agent link.
 struct Body {
   EntityId entity;
-  int link = -1;              ///< link index for agents, -1 for objects
-  int geom = -1;              ///< geometry index within the link, -1 for objects
+  int link = -1;                 ///< link index for agents, -1 for objects
+  int geom = -1;                 ///< geometry index within the link, -1 for objects
   const Shape* shape = nullptr;  ///< points into the Entity or the AgentModel (stable)
   Pose X_WG = Pose::Identity();
 };

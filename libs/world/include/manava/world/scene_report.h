@@ -10,7 +10,8 @@
 namespace manava::world {
 
 /// {"name", "workspace": {min, max, cell, dims, cells}, "entities": [{id, kind, shape, pose: {xyz, rpy},
-///  aabb: {min, max}, ...}], "agents": [{id, kind, model, dof, posture, frames: {eye, <arm>_shoulder, <arm>_hand, base}}]}
+///  aabb: {min, max}, ...}], "agents": [{id, kind, model, dof, posture, frames: {eye, <arm>_shoulder, <arm>_hand,
+///  base}}]}
 /// Lengths in metres, angles in degrees.
 nlohmann::json sceneToJson(const Scene& scene);
 
