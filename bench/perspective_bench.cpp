@@ -50,6 +50,7 @@ BENCHMARK(BM_ObjectMoved)->Unit(benchmark::kMillisecond);
 
 void BM_AllMapsNaiveReference(benchmark::State& st) {
   PerspectiveEngine e(scene());
+  e.computeAll();  // warm: stencils and buffers, as in BM_AllMaps and `manava bench perspective`
   manava::Stopwatch opt;
   e.computeAll();
   const double opt_ms = opt.elapsedMs();
