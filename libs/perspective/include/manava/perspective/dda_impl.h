@@ -31,61 +31,79 @@ class DdaCursor {
     }
     if (t0 > t1_) return false;
     const std::ptrdiff_t stride[3] = {1, static_cast<std::ptrdiff_t>(n[0]), static_cast<std::ptrdiff_t>(n[0]) * n[1]};
+    double t_next[3], t_delta[3];
+    int rem[3];
+    std::ptrdiff_t dstep[3];
+    int ijk[3];
     for (int a = 0; a < 3; ++a) {
       const double x = (p0[a] + t0 * d[a] - ws.min[a]) / c;
       int i = static_cast<int>(std::floor(x));
       i = std::clamp(i, 0, n[a] - 1);
-      ijk_[a] = i;
-      n_[a] = n[a];
+      ijk[a] = i;
       if (d[a] > 1e-15) {
-        step_[a] = 1;
-        t_delta_[a] = c / d[a];
-        t_next_[a] = (ws.min[a] + (i + 1) * c - p0[a]) / d[a];
+        rem[a] = n[a] - 1 - i;
+        dstep[a] = stride[a];
+        t_delta[a] = c / d[a];
+        t_next[a] = (ws.min[a] + (i + 1) * c - p0[a]) / d[a];
       } else if (d[a] < -1e-15) {
-        step_[a] = -1;
-        t_delta_[a] = -c / d[a];
-        t_next_[a] = (ws.min[a] + i * c - p0[a]) / d[a];
+        rem[a] = i;
+        dstep[a] = -stride[a];
+        t_delta[a] = -c / d[a];
+        t_next[a] = (ws.min[a] + i * c - p0[a]) / d[a];
       } else {
-        step_[a] = 0;
-        t_delta_[a] = kInf;
-        t_next_[a] = kInf;
+        rem[a] = 0;
+        dstep[a] = 0;
+        t_delta[a] = kInf;
+        t_next[a] = kInf;
       }
-      dstep_[a] = step_[a] * stride[a];
     }
-    idx_ = grid.index(ijk_[0], ijk_[1], ijk_[2]);
+    idx_ = grid.index(ijk[0], ijk[1], ijk[2]);
     t_ = t0;
-    tx_ = t_next_[0];
-    ty_ = t_next_[1];
-    tz_ = t_next_[2];
+    tx_ = t_next[0];
+    ty_ = t_next[1];
+    tz_ = t_next[2];
+    dtx_ = t_delta[0];
+    dty_ = t_delta[1];
+    dtz_ = t_delta[2];
+    rx_ = rem[0];
+    ry_ = rem[1];
+    rz_ = rem[2];
+    dx_ = dstep[0];
+    dy_ = dstep[1];
+    dz_ = dstep[2];
     return true;
   }
   std::size_t idx() const { return idx_; }
   double t() const { return t_; }
-  /// Moves to the next cell; false at the end of the segment or the grid. The crossing times live
-  /// in registers and the axis is chosen without branches (same choice and same arithmetic as
-  /// indexing by axis: the smallest crossing, ties to the later axis as in marchSegment's rule).
+  /// Moves to the next cell; false at the end of the segment or the grid. The axis is the one of
+  /// the smallest crossing time, ties to the later axis as in marchSegment's rule. All state is
+  /// scalar (no arrays indexed by axis), so the loop keeps it in registers; leaving the grid is a
+  /// per-axis count of the cells left in the step direction instead of a two-sided index check.
   bool next() {
-    const bool x_first = tx_ < ty_ ? tx_ < tz_ : false;
-    const bool y_first = !(tx_ < ty_) && ty_ < tz_;
-    const bool z_first = !x_first && !y_first;
-    t_ = x_first ? tx_ : (y_first ? ty_ : tz_);
-    if (t_ > t1_) return false;
-    const int a = x_first ? 0 : (y_first ? 1 : 2);
-    ijk_[a] += step_[a];
-    if (ijk_[a] < 0 || ijk_[a] >= n_[a]) return false;
-    idx_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(idx_) + dstep_[a]);
-    tx_ = x_first ? tx_ + t_delta_[0] : tx_;
-    ty_ = y_first ? ty_ + t_delta_[1] : ty_;
-    tz_ = z_first ? tz_ + t_delta_[2] : tz_;
-    return true;
+    if (tx_ < ty_) {
+      if (tx_ < tz_) return advance(tx_, dtx_, rx_, dx_);
+      return advance(tz_, dtz_, rz_, dz_);
+    }
+    if (ty_ < tz_) return advance(ty_, dty_, ry_, dy_);
+    return advance(tz_, dtz_, rz_, dz_);
   }
 
  private:
-  int ijk_[3], step_[3], n_[3];
-  std::ptrdiff_t dstep_[3];
-  double t_next_[3], t_delta_[3];
+  bool advance(double& t_next, double t_delta, int& rem, std::ptrdiff_t dstep) {
+    t_ = t_next;
+    if (t_ > t1_) return false;
+    if (rem == 0) return false;
+    --rem;
+    idx_ = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(idx_) + dstep);
+    t_next += t_delta;
+    return true;
+  }
+
   double t_ = 0, t1_ = 0;
   double tx_ = 0, ty_ = 0, tz_ = 0;
+  double dtx_ = 0, dty_ = 0, dtz_ = 0;
+  int rx_ = 0, ry_ = 0, rz_ = 0;
+  std::ptrdiff_t dx_ = 0, dy_ = 0, dz_ = 0;
   std::size_t idx_ = 0;
 };
 
