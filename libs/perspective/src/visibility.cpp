@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "engine_internal.h"
 #include "manava/world/shape.h"
@@ -135,6 +138,32 @@ inline bool segmentHitsBox(const Vec3& p, const Vec3& d, double t_max, const Aab
   return true;
 }
 
+/// The visible cells of a fan member are those its rays saw at least once: bits from the
+/// per-cell ray counts, written word by word in cell order (the marching loops then only count).
+void visibleFromCounts(const std::uint8_t* cnt, std::size_t n, Bitset::Word* w) {
+  const std::size_t full = n / 64;
+  for (std::size_t i = 0; i < full; ++i) {
+    const std::uint8_t* c = cnt + i * 64;
+#if defined(__SSE2__)
+    const __m128i z = _mm_setzero_si128();
+    const auto zeros = [&](int o) {
+      return static_cast<Bitset::Word>(static_cast<std::uint32_t>(
+          _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(c + o)), z))));
+    };
+    w[i] = ~(zeros(0) | zeros(16) << 16 | zeros(32) << 32 | zeros(48) << 48);
+#else
+    Bitset::Word b = 0;
+    for (int k = 0; k < 64; ++k) b |= Bitset::Word{c[k] != 0} << k;
+    w[i] = b;
+#endif
+  }
+  if (n % 64) {
+    Bitset::Word b = 0;
+    for (std::size_t k = 0; k < n % 64; ++k) b |= Bitset::Word{cnt[full * 64 + k] != 0} << k;
+    w[full] = b;
+  }
+}
+
 }  // namespace
 
 void finishSeeMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, SeeResult& r, SeeScratch& sc) {
@@ -217,21 +246,16 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
     el_lo = std::max(-0.5 * kPi, el_lo - step);
     el_hi = std::min(0.5 * kPi, el_hi + step);
 
-    Bitset::Word* vis[64];
     Bitset::Word* occ[64];
     std::uint8_t* cnt[64];
     fan.count.resize(m);
     for (std::size_t k = 0; k < m; ++k) {
       SeeResult& r = out[static_cast<std::size_t>(members[k])];
-      if (r.visible.size() != n)
-        r.visible = Bitset(n);
-      else
-        r.visible.clear();
+      if (r.visible.size() != n) r.visible = Bitset(n);  // overwritten from the counts below
       if (r.occluded.size() != n)
         r.occluded = Bitset(n);
       else
         r.occluded.clear();
-      vis[k] = r.visible.words().data();
       occ[k] = r.occluded.words().data();
       fan.count[k].assign(n, 0);
       cnt[k] = fan.count[k].data();
@@ -248,6 +272,11 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
     fan.mask.clear();
     fan.vis_steps.clear();
     fan.rec.clear();
+    const std::size_t max_rays = static_cast<std::size_t>(n_el) * static_cast<std::size_t>(n_az);
+    fan.dir.reserve(max_rays);
+    fan.mask.reserve(max_rays);
+    fan.vis_steps.reserve(max_rays);
+    fan.rec.reserve(max_rays);
     for (int ie = 0; ie < n_el; ++ie) {
       const double el = el_lo + ie * step;
       const double ce = std::cos(el), se = std::sin(el);
@@ -269,14 +298,12 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
             bool more = true;
             // Up to and including the first hit: seen.
             if (m == 1) {
-              Bitset::Word* v = vis[0];
               std::uint8_t* cn = cnt[0];
               do {
                 ++steps;
                 const std::size_t idx = cur.idx();
                 const std::int32_t o = own[idx];
                 if (o == self_c) continue;
-                v[idx >> 6] |= Bitset::Word{1} << (idx & 63);
                 cn[idx] = static_cast<std::uint8_t>(cn[idx] + (cn[idx] != 255));
                 if (o != free_c) {
                   vis_steps = steps;
@@ -293,10 +320,8 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
                 const std::size_t idx = cur.idx();
                 const std::int32_t o = own[idx];
                 if (o == self_c) continue;
-                const Bitset::Word b = Bitset::Word{1} << (idx & 63);
                 for (std::uint64_t mm = mask; mm; mm &= mm - 1) {
                   const int k = std::countr_zero(mm);
-                  vis[k][idx >> 6] |= b;
                   std::uint8_t& c = cnt[k][idx];
                   c = static_cast<std::uint8_t>(c + (c != 255));
                 }
@@ -356,6 +381,7 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
     }
     for (std::size_t k = 0; k < m; ++k) {
       SeeResult& r = out[static_cast<std::size_t>(members[k])];
+      visibleFromCounts(cnt[k], n, r.visible.words().data());
       r.occluded.subtract(r.visible);  // visible wins when rays disagree (ambiguity §7.4)
       finishSeeMember(ctx, fan, k, r, sc);
     }
