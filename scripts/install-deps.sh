@@ -3,7 +3,7 @@
 # Idempotent: a machine that has everything runs no apt command at all.
 set -euo pipefail
 pkgs=(
-  build-essential cmake ninja-build ccache pkg-config
+  build-essential cmake ninja-build ccache pkg-config clang-format
   libeigen3-dev libfcl-dev libccd-dev liburdfdom-dev liburdfdom-headers-dev liborocos-kdl-dev
   libqhull-dev libassimp-dev libembree-dev libtbb-dev libyaml-cpp-dev nlohmann-json3-dev
   libcli11-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
