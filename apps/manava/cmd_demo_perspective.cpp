@@ -18,8 +18,9 @@ DemoSection perspectiveSection(const DemoContext& ctx) {
   for (const auto& a : s.json["agents"]) {
     t += fmt::format("{}:\n", a["id"].get<std::string>());
     for (const auto& o : a["objects"])
-      t += fmt::format("  {:<10} see {:<12} reach {:<12} {}\n", o["id"].get<std::string>(), o["see"]["effort"].get<std::string>(),
-                       o["reach"]["effort"].get<std::string>(), o["reach"]["hand"].is_null() ? "" : o["reach"]["hand"].get<std::string>());
+      t += fmt::format("  {:<10} see {:<12} reach {:<12} {}\n", o["id"].get<std::string>(),
+                       o["see"]["effort"].get<std::string>(), o["reach"]["effort"].get<std::string>(),
+                       o["reach"]["hand"].is_null() ? "" : o["reach"]["hand"].get<std::string>());
   }
   s.text = t;
   s.json.erase("graph");

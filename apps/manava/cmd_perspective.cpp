@@ -35,19 +35,20 @@ Runner setupPerspective(CLI::App& sub) {
       std::printf("%s\n", j.dump(2).c_str());
       return 0;
     }
-    std::printf("%s: grid %d x %d x %d (%zu cells), %.1f ms grid, %.1f ms maps\n", scene.name.c_str(), engine.grid().dims()[0],
-                engine.grid().dims()[1], engine.grid().dims()[2], engine.grid().cellCount(), engine.timing().grid_ms,
-                engine.timing().maps_ms);
+    std::printf("%s: grid %d x %d x %d (%zu cells), %.1f ms grid, %.1f ms maps\n", scene.name.c_str(),
+                engine.grid().dims()[0], engine.grid().dims()[1], engine.grid().dims()[2], engine.grid().cellCount(),
+                engine.timing().grid_ms, engine.timing().maps_ms);
     for (const auto& a : j["agents"]) {
-      std::printf("\n%s (%zu states)\n  %-14s %-18s %-40s %-12s %s\n", a["id"].get<std::string>().c_str(), a["states"].size(), "object",
-                  "see", "see actions", "reach", "reach actions / hand");
+      std::printf("\n%s (%zu states)\n  %-14s %-18s %-40s %-12s %s\n", a["id"].get<std::string>().c_str(),
+                  a["states"].size(), "object", "see", "see actions", "reach", "reach actions / hand");
       for (const auto& o : a["objects"]) {
         std::string sa, ra;
         for (const auto& x : o["see"]["actions"]) sa += (sa.empty() ? "" : ",") + x.get<std::string>();
         for (const auto& x : o["reach"]["actions"]) ra += (ra.empty() ? "" : ",") + x.get<std::string>();
         if (!o["reach"]["hand"].is_null()) ra += " (" + o["reach"]["hand"].get<std::string>() + ")";
-        std::printf("  %-14s %-18s %-40s %-12s %s\n", o["id"].get<std::string>().c_str(), o["see"]["effort"].get<std::string>().c_str(),
-                    sa.c_str(), o["reach"]["effort"].get<std::string>().c_str(), ra.c_str());
+        std::printf("  %-14s %-18s %-40s %-12s %s\n", o["id"].get<std::string>().c_str(),
+                    o["see"]["effort"].get<std::string>().c_str(), sa.c_str(),
+                    o["reach"]["effort"].get<std::string>().c_str(), ra.c_str());
       }
     }
     return 0;

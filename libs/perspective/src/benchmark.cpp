@@ -20,19 +20,24 @@ std::string scalingScene(double cell, int agents) {
       "name: scaling\nworkspace: {{min: [-1.5, -1.5, 0.0], max: [1.5, 1.5, 2.5], cell: {}}}\nobjects:\n"
       "  - {{id: table, type: furniture, shape: {{box: [1.2, 0.8, 0.73]}}, pose: {{xyz: [0, 0, 0.365]}}}}\n"
       "  - {{id: box, type: object, shape: {{box: [0.25, 0.2, 0.25]}}, pose: {{xyz: [0.1, 0.15, 0.855]}}}}\n"
-      "  - {{id: tape, type: object, shape: {{cylinder: {{radius: 0.05, height: 0.03}}}}, pose: {{xyz: [0.2, 0.22, 0.745]}}}}\n"
-      "  - {{id: bottle, type: object, shape: {{cylinder: {{radius: 0.035, height: 0.25}}}}, pose: {{xyz: [-0.3, -0.1, 0.855]}}}}\n"
+      "  - {{id: tape, type: object, shape: {{cylinder: {{radius: 0.05, height: 0.03}}}}, pose: {{xyz: [0.2, 0.22, "
+      "0.745]}}}}\n"
+      "  - {{id: bottle, type: object, shape: {{cylinder: {{radius: 0.035, height: 0.25}}}}, pose: {{xyz: [-0.3, -0.1, "
+      "0.855]}}}}\n"
       "agents:\n",
       cell);
   // Seats: two ends and three along each long side, facing the table; the PR2 stands at -x.
-  const double seats[8][3] = {{0.95, 0.3, 180}, {0.0, 0.85, -90}, {-1.0, 0.0, 0}, {0.95, -0.3, 180},
+  const double seats[8][3] = {{0.95, 0.3, 180}, {0.0, 0.85, -90}, {-1.0, 0.0, 0},    {0.95, -0.3, 180},
                               {0.0, -0.85, 90}, {0.4, 0.85, -90}, {-0.4, -0.85, 90}, {-0.4, 0.85, -90}};
   for (int i = 0; i < agents; ++i) {
     if (i == 2)
-      s += "  - {id: pr2, type: robot, model: pr2, pose: {xyz: [-1.0, 0, 0], rpy: [0, 0, 0]}, joints: {torso_lift: 0.1}}\n";
+      s += "  - {id: pr2, type: robot, model: pr2, pose: {xyz: [-1.0, 0, 0], rpy: [0, 0, 0]}, joints: {torso_lift: "
+           "0.1}}\n";
     else
-      s += fmt::format("  - {{id: human{}, type: human, posture: sitting, height: 1.75, pose: {{xyz: [{}, {}, 0], rpy: [0, 0, {}]}}}}\n", i,
-                       seats[i][0], seats[i][1], seats[i][2]);
+      s += fmt::format(
+          "  - {{id: human{}, type: human, posture: sitting, height: 1.75, pose: {{xyz: [{}, {}, 0], rpy: [0, 0, "
+          "{}]}}}}\n",
+          i, seats[i][0], seats[i][1], seats[i][2]);
   }
   return s;
 }
@@ -90,13 +95,18 @@ nlohmann::json runPerspectiveBenchmark(const PerspectiveBenchRequest& req) {
     j["scaling"] = nlohmann::json::array();
     for (double cell : {0.10, 0.05, 0.025})
       for (int agents : {1, 3, 8}) {
-        world::Scene s = world::parseScene(scalingScene(cell, agents), "scaling", world::defaultScenePath().parent_path());
+        world::Scene s =
+            world::parseScene(scalingScene(cell, agents), "scaling", world::defaultScenePath().parent_path());
         double grid_ms = 0;
         std::unique_ptr<PerspectiveEngine> e;
         grid_ms = bestOf(1, [&] { e = std::make_unique<PerspectiveEngine>(s); });
         const double maps_ms = bestOf(cell < 0.04 ? 1 : std::min(rep, 3), [&] { e->computeAll(); });
-        j["scaling"].push_back({{"cell", cell}, {"agents", agents}, {"cells", e->grid().cellCount()},
-                                {"grid_ms", e->timing().grid_ms}, {"engine_setup_ms", grid_ms}, {"maps_ms", maps_ms}});
+        j["scaling"].push_back({{"cell", cell},
+                                {"agents", agents},
+                                {"cells", e->grid().cellCount()},
+                                {"grid_ms", e->timing().grid_ms},
+                                {"engine_setup_ms", grid_ms},
+                                {"maps_ms", maps_ms}});
       }
   }
   return j;

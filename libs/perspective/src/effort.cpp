@@ -54,8 +54,10 @@ EffortHierarchy loadEffortHierarchy(const std::filesystem::path& file) {
     spec.standing = s.at("posture").asEnum({"current", "standing"}) == "standing";
     if (auto head = s.find("head")) {
       const std::string v = head->asEnum({"current", "straight", "left", "right"});
-      spec.head = v == "current" ? HeadAction::kCurrent : v == "straight" ? HeadAction::kStraight
-                : v == "left"    ? HeadAction::kLeft    : HeadAction::kRight;
+      spec.head = v == "current"    ? HeadAction::kCurrent
+                  : v == "straight" ? HeadAction::kStraight
+                  : v == "left"     ? HeadAction::kLeft
+                                    : HeadAction::kRight;
     }
     const std::string t = s.at("torso").asEnum({"current", "left", "right"});
     spec.torso = t == "current" ? TorsoTurn::kCurrent : t == "left" ? TorsoTurn::kLeft : TorsoTurn::kRight;

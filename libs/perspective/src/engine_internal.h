@@ -14,20 +14,20 @@ namespace manava::perspective::detail {
 /// shoulder cell (a ray tree: parents always come first, sorted by distance).
 struct StencilEntry {
   int dx, dy, dz;
-  int parent;   ///< index into the stencil, -1 for the origin
-  float dist;   ///< m
+  int parent;  ///< index into the stencil, -1 for the origin
+  float dist;  ///< m
 };
 
 /// All cells within the arm's radius and shoulder yaw window, relative to the shoulder cell.
 struct ReachStencil {
   double radius = 0;
-  double yaw = 0;  ///< base yaw it was built for
+  double yaw = 0;                        ///< base yaw it was built for
   double cell = 0, back = 0, front = 0;  ///< grid cell and window it was built for
   bool right = true;
-  int half = 0;    ///< offsets lie in [-half, half]^3
+  int half = 0;  ///< offsets lie in [-half, half]^3
   std::vector<StencilEntry> entries;
-  std::vector<int> lut;  ///< (dx+half) + side*((dy+half) + side*(dz+half)) -> entry or -1
-  std::vector<std::ptrdiff_t> lin;  ///< per entry: dx + nx*(dy + ny*dz) on the grid it was built for
+  std::vector<int> lut;                    ///< (dx+half) + side*((dy+half) + side*(dz+half)) -> entry or -1
+  std::vector<std::ptrdiff_t> lin;         ///< per entry: dx + nx*(dy + ny*dz) on the grid it was built for
   std::vector<int> child_start, children;  ///< CSR of the ray tree: children of entry i
   int lookup(int dx, int dy, int dz) const {
     const int side = 2 * half + 1;
@@ -64,8 +64,8 @@ struct SparseCells {
 /// Bits are stored for the words the stencil cube covers only.
 struct ReachWalk {
   int hand = 0;
-  std::array<int, 3> o{};      ///< shoulder cell
-  std::size_t lo = 0;          ///< first word of the window
+  std::array<int, 3> o{};  ///< shoulder cell
+  std::size_t lo = 0;      ///< first word of the window
   std::vector<Bitset::Word> reach, obst;
   bool testReach(std::size_t c) const { return bitIn(reach, c); }
   bool testObst(std::size_t c) const { return bitIn(obst, c); }
@@ -80,10 +80,10 @@ struct ReachWalk {
 struct ReachCache {
   std::vector<ReachWalk> walks;  ///< pool: the first `used` are live
   std::size_t used = 0;
-  std::unordered_map<std::uint64_t, int> by_key;  ///< (hand, shoulder cell) -> walk
+  std::unordered_map<std::uint64_t, int> by_key;           ///< (hand, shoulder cell) -> walk
   std::vector<std::vector<std::vector<int>>> state_walks;  ///< [reach state][hand] -> walks
-  std::vector<std::int32_t> blk;  ///< walk scratch
-  bool valid = false;                  ///< walks match the results (false after the naive reference)
+  std::vector<std::int32_t> blk;                           ///< walk scratch
+  bool valid = false;  ///< walks match the results (false after the naive reference)
   void clear() {
     used = 0;
     by_key.clear();
@@ -221,7 +221,7 @@ struct PerspectiveEngine::Impl {
   std::vector<detail::ReachCache> reach_cache;              ///< [agent]
   std::vector<detail::SparseCells> entity_cells;            ///< [entity]: grid.cellsOf
   std::vector<detail::SeeFans> see_fans;                    ///< [agent]
-  std::vector<Aabb> swept;  ///< [agent]: upper-torso bounds over the state sweeps
+  std::vector<Aabb> swept;                                  ///< [agent]: upper-torso bounds over the state sweeps
   detail::SeeScratch see_scratch;
   std::vector<Aabb> entity_boxes;  ///< at the last computation, for change tests
 };

@@ -22,8 +22,11 @@ nlohmann::json perspectiveJson(const PerspectiveEngine& engine, const ReportRequ
   const EffortHierarchy& h = engine.hierarchy();
   nlohmann::json j;
   j["scene"] = scene.name;
-  j["grid"] = {{"dims", engine.grid().dims()}, {"cell", engine.grid().cell()}, {"cells", engine.grid().cellCount()},
-               {"support_cells", engine.grid().supportCells().count()}, {"open_side_cells", engine.grid().openSideCells().count()}};
+  j["grid"] = {{"dims", engine.grid().dims()},
+               {"cell", engine.grid().cell()},
+               {"cells", engine.grid().cellCount()},
+               {"support_cells", engine.grid().supportCells().count()},
+               {"open_side_cells", engine.grid().openSideCells().count()}};
   j["agents"] = nlohmann::json::array();
   for (const AgentPerspective& ap : engine.agents()) {
     if (req.agent && *req.agent != ap.agent) continue;
@@ -34,12 +37,16 @@ nlohmann::json perspectiveJson(const PerspectiveEngine& engine, const ReportRequ
     ja["states"] = nlohmann::json::array();
     for (std::size_t si = 0; si < ap.states.size(); ++si) {
       const VirtualState& vs = ap.states[si];
-      nlohmann::json js = {{"code", vs.spec->code}, {"ability", abilityName(vs.spec->ability)},
-                           {"effort", h.name(vs.spec->ability, vs.spec->level)}, {"actions", vs.spec->actions},
-                           {"lean_deg", rad2deg(vs.lean_rad)}, {"turn_deg", rad2deg(vs.turn_rad)}};
+      nlohmann::json js = {{"code", vs.spec->code},
+                           {"ability", abilityName(vs.spec->ability)},
+                           {"effort", h.name(vs.spec->ability, vs.spec->level)},
+                           {"actions", vs.spec->actions},
+                           {"lean_deg", rad2deg(vs.lean_rad)},
+                           {"turn_deg", rad2deg(vs.turn_rad)}};
       // Object classes in this state (objects only): see -> visible/occluded, reach -> any hand.
       const auto& list = vs.spec->ability == Ability::kSee ? ap.see_states : ap.reach_states;
-      const std::size_t k = static_cast<std::size_t>(std::find(list.begin(), list.end(), static_cast<int>(si)) - list.begin());
+      const std::size_t k =
+          static_cast<std::size_t>(std::find(list.begin(), list.end(), static_cast<int>(si)) - list.begin());
       nlohmann::json good = nlohmann::json::array(), blocked = nlohmann::json::array();
       for (EntityId o : engine.objects()) {
         if (vs.spec->ability == Ability::kSee) {
@@ -52,8 +59,10 @@ nlohmann::json perspectiveJson(const PerspectiveEngine& engine, const ReportRequ
             r = r || hand[o.value()].status == ReachStatus::kReachable;
             b = b || hand[o.value()].status == ReachStatus::kObstructed;
           }
-          if (r) good.push_back(scene.entity(o).name);
-          else if (b) blocked.push_back(scene.entity(o).name);
+          if (r)
+            good.push_back(scene.entity(o).name);
+          else if (b)
+            blocked.push_back(scene.entity(o).name);
         }
       }
       js[vs.spec->ability == Ability::kSee ? "visible" : "reachable"] = good;
@@ -76,11 +85,18 @@ nlohmann::json perspectiveJson(const PerspectiveEngine& engine, const ReportRequ
                                               : engine.leastEffort(ap.agent, o, Ability::kReach);
       nlohmann::json jo;
       jo["id"] = scene.entity(o).name;
-      jo["see"] = {{"effort", h.name(Ability::kSee, se.effort)}, {"actions", se.actions}, {"state", se.state},
-                   {"score", se.score}, {"occluders", names(scene, se.blockers)}};
-      jo["reach"] = {{"effort", h.name(Ability::kReach, re.effort)},
-                     {"hand", re.hand >= 0 ? nlohmann::json(agent.model->semantics.arms[static_cast<std::size_t>(re.hand)].side) : nlohmann::json(nullptr)},
-                     {"actions", re.actions}, {"state", re.state}, {"obstructors", names(scene, re.blockers)}};
+      jo["see"] = {{"effort", h.name(Ability::kSee, se.effort)},
+                   {"actions", se.actions},
+                   {"state", se.state},
+                   {"score", se.score},
+                   {"occluders", names(scene, se.blockers)}};
+      jo["reach"] = {
+          {"effort", h.name(Ability::kReach, re.effort)},
+          {"hand", re.hand >= 0 ? nlohmann::json(agent.model->semantics.arms[static_cast<std::size_t>(re.hand)].side)
+                                : nlohmann::json(nullptr)},
+          {"actions", re.actions},
+          {"state", re.state},
+          {"obstructors", names(scene, re.blockers)}};
       for (auto* le : {&se, &re})
         if (le->displaced_base) {
           const Vec3 p = le->displaced_base->translation();
@@ -93,8 +109,10 @@ nlohmann::json perspectiveJson(const PerspectiveEngine& engine, const ReportRequ
   j["graph"] = nlohmann::json::array();
   for (const AbilityEdge& e : engine.abilityGraph()) {
     if (req.agent && *req.agent != e.agent) continue;
-    j["graph"].push_back({{"agent", scene.agent(e.agent).name}, {"object", scene.entity(e.object).name},
-                          {"see", h.name(Ability::kSee, e.see)}, {"reach", h.name(Ability::kReach, e.reach)}});
+    j["graph"].push_back({{"agent", scene.agent(e.agent).name},
+                          {"object", scene.entity(e.object).name},
+                          {"see", h.name(Ability::kSee, e.see)},
+                          {"reach", h.name(Ability::kReach, e.reach)}});
   }
   const PerspectiveTiming& t = engine.timing();
   j["timing_ms"] = {{"grid", t.grid_ms}, {"states", t.states_ms}, {"maps", t.maps_ms}, {"total", t.total_ms}};
@@ -107,9 +125,10 @@ std::vector<std::filesystem::path> exportPly(const PerspectiveEngine& engine, co
   std::vector<std::filesystem::path> files;
   const WorkspaceGrid& g = engine.grid();
   const auto write = [&](const std::string& name, const Bitset& b) {
-    std::string s = fmt::format("ply\nformat ascii 1.0\ncomment manava Mightability Map {}\nelement vertex {}\n"
-                                "property float x\nproperty float y\nproperty float z\nend_header\n",
-                                name, b.count());
+    std::string s = fmt::format(
+        "ply\nformat ascii 1.0\ncomment manava Mightability Map {}\nelement vertex {}\n"
+        "property float x\nproperty float y\nproperty float z\nend_header\n",
+        name, b.count());
     b.forEach([&](std::size_t c) {
       const Vec3 p = g.center(c);
       s += fmt::format("{:.4f} {:.4f} {:.4f}\n", p.x(), p.y(), p.z());
@@ -123,9 +142,11 @@ std::vector<std::filesystem::path> exportPly(const PerspectiveEngine& engine, co
     if (agent && *agent != ap.agent) continue;
     const world::Agent& a = engine.scene().agent(ap.agent);
     for (int L = 0; L < kMapLevels; ++L) {
-      write(fmt::format("{}_see_{}", a.name, h.name(Ability::kSee, static_cast<Effort>(L))), ap.see_maps[static_cast<std::size_t>(L)]);
+      write(fmt::format("{}_see_{}", a.name, h.name(Ability::kSee, static_cast<Effort>(L))),
+            ap.see_maps[static_cast<std::size_t>(L)]);
       for (std::size_t hd = 0; hd < ap.reach_maps[static_cast<std::size_t>(L)].size(); ++hd)
-        write(fmt::format("{}_reach_{}_{}", a.name, a.model->semantics.arms[hd].side, h.name(Ability::kReach, static_cast<Effort>(L))),
+        write(fmt::format("{}_reach_{}_{}", a.name, a.model->semantics.arms[hd].side,
+                          h.name(Ability::kReach, static_cast<Effort>(L))),
               ap.reach_maps[static_cast<std::size_t>(L)][hd]);
     }
   }

@@ -40,7 +40,8 @@ struct Sweeper {
 
 std::vector<Vec3> shoulders(const world::AgentModel& m, const std::vector<Pose>& X_WL) {
   std::vector<Vec3> p;
-  for (const world::Arm& arm : m.semantics.arms) p.push_back(X_WL[static_cast<std::size_t>(arm.shoulder_link)].translation());
+  for (const world::Arm& arm : m.semantics.arms)
+    p.push_back(X_WL[static_cast<std::size_t>(arm.shoulder_link)].translation());
   return p;
 }
 
@@ -80,7 +81,8 @@ std::vector<VirtualState> enumerateStates(const world::Scene& scene, AgentId id,
     const double limit = dir > 0 ? sw.upper(sem.torso_yaw) : sw.lower(sem.torso_yaw);
     double y = q[yaw_q];
     while (dir * (limit - y) > 1e-9) {
-      const double next = dir > 0 ? std::min(limit, y + params.turn_step_rad) : std::max(limit, y - params.turn_step_rad);
+      const double next =
+          dir > 0 ? std::min(limit, y + params.turn_step_rad) : std::max(limit, y - params.turn_step_rad);
       q[yaw_q] = next;
       if (sw.collides(q)) break;
       y = next;

@@ -1,15 +1,17 @@
 // Effort hierarchy data and per-agent caps.
-#include <gtest/gtest.h>
-
 #include "manava/perspective/effort.h"
+
+#include <gtest/gtest.h>
 
 namespace manava::perspective {
 namespace {
 
 TEST(EffortHierarchy, DefaultFileHasTheThesisSpellingsInOrder) {
   const EffortHierarchy& h = defaultEffortHierarchy();
-  const std::array<std::string, 6> see = {"No_Effort", "Head", "Head_Torso", "Whole_Body", "Displacement", "No_Possible_Known"};
-  const std::array<std::string, 6> reach = {"No_Effort", "Arm", "Arm_Torso", "Whole_Body", "Displacement", "No_Possible_Known"};
+  const std::array<std::string, 6> see = {"No_Effort",  "Head",         "Head_Torso",
+                                          "Whole_Body", "Displacement", "No_Possible_Known"};
+  const std::array<std::string, 6> reach = {"No_Effort",  "Arm",          "Arm_Torso",
+                                            "Whole_Body", "Displacement", "No_Possible_Known"};
   EXPECT_EQ(h.names[0], see);
   EXPECT_EQ(h.names[1], reach);
   int see_states = 0, reach_states = 0;

@@ -1,8 +1,7 @@
 // Engine properties: ordered occluders and obstructors, monotonicity in effort, removing an
 // occluder never hides anything, incremental update equals a full recompute after random edits.
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include "manava/core/random.h"
 #include "manava/perspective/perspective_engine.h"
@@ -44,7 +43,8 @@ agents:
   EXPECT_EQ(t.occluders[0], *s.findEntity("near_wall"));
   EXPECT_EQ(t.occluders[1], *s.findEntity("far_wall"));
   // The near wall is visible, the far wall partly (it is larger than the near one).
-  EXPECT_EQ(ap.see[static_cast<std::size_t>(c)].objects[s.findEntity("near_wall")->value()].status, SeeStatus::kVisible);
+  EXPECT_EQ(ap.see[static_cast<std::size_t>(c)].objects[s.findEntity("near_wall")->value()].status,
+            SeeStatus::kVisible);
   EXPECT_EQ(ap.see[static_cast<std::size_t>(c)].objects[s.findEntity("far_wall")->value()].status, SeeStatus::kVisible);
   EXPECT_LT(ap.see[static_cast<std::size_t>(c)].objects[s.findEntity("far_wall")->value()].score, 1.0);
 }
@@ -80,14 +80,20 @@ std::string randomScene(Rng& rng) {
       "name: random\nworkspace: {min: [-1.5, -1.5, 0.0], max: [1.5, 1.5, 2.5], cell: 0.05}\nobjects:\n"
       "  - {id: table, type: furniture, shape: {box: [1.2, 0.8, 0.73]}, pose: {xyz: [0, 0, 0.365]}}\n";
   for (int i = 0; i < 4; ++i)
-    s += fmt::format("  - {{id: o{}, type: object, shape: {{box: [{:.3f}, {:.3f}, {:.3f}]}}, pose: {{xyz: [{:.3f}, {:.3f}, {:.3f}]}}}}\n", i,
-                     rng.uniform(0.04, 0.3), rng.uniform(0.04, 0.3), rng.uniform(0.04, 0.3), rng.uniform(-0.5, 0.5),
-                     rng.uniform(-0.3, 0.3), 0.73 + 0.16);
+    s += fmt::format(
+        "  - {{id: o{}, type: object, shape: {{box: [{:.3f}, {:.3f}, {:.3f}]}}, pose: {{xyz: [{:.3f}, {:.3f}, "
+        "{:.3f}]}}}}\n",
+        i, rng.uniform(0.04, 0.3), rng.uniform(0.04, 0.3), rng.uniform(0.04, 0.3), rng.uniform(-0.5, 0.5),
+        rng.uniform(-0.3, 0.3), 0.73 + 0.16);
   s += "agents:\n";
-  s += fmt::format("  - {{id: a, type: human, posture: sitting, height: {:.2f}, pose: {{xyz: [{:.3f}, {:.3f}, 0], rpy: [0, 0, 180]}}}}\n",
-                   rng.uniform(1.5, 1.9), rng.uniform(0.85, 1.1), rng.uniform(-0.3, 0.3));
-  s += fmt::format("  - {{id: b, type: human, posture: sitting, height: {:.2f}, pose: {{xyz: [{:.3f}, {:.3f}, 0], rpy: [0, 0, -90]}}}}\n",
-                   rng.uniform(1.5, 1.9), rng.uniform(-0.4, 0.4), rng.uniform(0.75, 1.0));
+  s += fmt::format(
+      "  - {{id: a, type: human, posture: sitting, height: {:.2f}, pose: {{xyz: [{:.3f}, {:.3f}, 0], rpy: [0, 0, "
+      "180]}}}}\n",
+      rng.uniform(1.5, 1.9), rng.uniform(0.85, 1.1), rng.uniform(-0.3, 0.3));
+  s += fmt::format(
+      "  - {{id: b, type: human, posture: sitting, height: {:.2f}, pose: {{xyz: [{:.3f}, {:.3f}, 0], rpy: [0, 0, "
+      "-90]}}}}\n",
+      rng.uniform(1.5, 1.9), rng.uniform(-0.4, 0.4), rng.uniform(0.75, 1.0));
   s += "  - {id: r, type: robot, model: pr2, pose: {xyz: [-1.0, 0, 0]}}\n";
   return s;
 }
@@ -100,15 +106,20 @@ TEST(Monotonicity, MoreEffortNeverSeesOrReachesLessOnRandomScenes) {
     e.computeAll();
     for (const AgentPerspective& ap : e.agents()) {
       for (int L = 0; L + 1 < kMapLevels; ++L) {
-        EXPECT_TRUE(e.map(ap.agent, Ability::kSee, Effort(L)).isSubsetOf(e.map(ap.agent, Ability::kSee, Effort(L + 1))));
-        EXPECT_TRUE(e.map(ap.agent, Ability::kReach, Effort(L)).isSubsetOf(e.map(ap.agent, Ability::kReach, Effort(L + 1))));
+        EXPECT_TRUE(
+            e.map(ap.agent, Ability::kSee, Effort(L)).isSubsetOf(e.map(ap.agent, Ability::kSee, Effort(L + 1))));
+        EXPECT_TRUE(
+            e.map(ap.agent, Ability::kReach, Effort(L)).isSubsetOf(e.map(ap.agent, Ability::kReach, Effort(L + 1))));
       }
       // Each state map lies inside the map of its level, and head effort adds cells for a human.
       for (std::size_t k = 0; k < ap.see_states.size(); ++k)
-        EXPECT_TRUE(ap.see[k].visible.isSubsetOf(ap.see_maps[static_cast<std::size_t>(ap.states[static_cast<std::size_t>(ap.see_states[k])].spec->level)]));
+        EXPECT_TRUE(ap.see[k].visible.isSubsetOf(
+            ap.see_maps[static_cast<std::size_t>(ap.states[static_cast<std::size_t>(ap.see_states[k])].spec->level)]));
       if (s.agent(ap.agent).isHuman()) {
-        EXPECT_GT(e.map(ap.agent, Ability::kSee, Effort::kLimb).count(), e.map(ap.agent, Ability::kSee, Effort::kNone).count());
-        EXPECT_GT(e.map(ap.agent, Ability::kReach, Effort::kLimbTorso).count(), e.map(ap.agent, Ability::kReach, Effort::kLimb).count());
+        EXPECT_GT(e.map(ap.agent, Ability::kSee, Effort::kLimb).count(),
+                  e.map(ap.agent, Ability::kSee, Effort::kNone).count());
+        EXPECT_GT(e.map(ap.agent, Ability::kReach, Effort::kLimbTorso).count(),
+                  e.map(ap.agent, Ability::kReach, Effort::kLimb).count());
       }
       // Least efforts agree with the maps: an object seen at level L is seen by the level-L map.
       for (EntityId o : e.objects()) {
@@ -116,7 +127,9 @@ TEST(Monotonicity, MoreEffortNeverSeesOrReachesLessOnRandomScenes) {
         if (le.effort <= Effort::kWholeBody)
           EXPECT_GT(e.grid().cellsOf(o).countAnd(e.map(ap.agent, Ability::kSee, le.effort)), 0u);
         if (le.effort > Effort::kNone && le.effort <= Effort::kWholeBody)
-          EXPECT_EQ(e.grid().cellsOf(o).countAnd(e.map(ap.agent, Ability::kSee, Effort(static_cast<int>(le.effort) - 1))), 0u);
+          EXPECT_EQ(
+              e.grid().cellsOf(o).countAnd(e.map(ap.agent, Ability::kSee, Effort(static_cast<int>(le.effort) - 1))),
+              0u);
       }
     }
   }
@@ -236,10 +249,8 @@ TEST(Incremental, ObjectMovesAcrossOccludedRegionsEqualFullRecompute) {
       {box, {-0.1, 0.0, 0.855}},     // the box uncovers the tape, covers the bottle
       {bottle, {0.55, 0.3, 0.855}},  // at the table edge in front of human1's lean
       {bottle, {0.75, 0.3, 1.0}},    // into human1's upper-torso sweep
-      {tape, {-0.5, 0.3, 0.745}},
-      {box, {0.1, 0.15, 0.855}},
-      {bottle, {-0.3, -0.1, 0.855}},
-      {tape, {0.2, 0.22, 0.745}},
+      {tape, {-0.5, 0.3, 0.745}},    {box, {0.1, 0.15, 0.855}},
+      {bottle, {-0.3, -0.1, 0.855}}, {tape, {0.2, 0.22, 0.745}},
   };
   Rng rng(11);
   for (std::size_t m = 0; m < moves.size() + 6; ++m) {

@@ -53,7 +53,8 @@ TEST(ScenarioS6, CloserHumanReachesLessTable) {
     return 0.0;
   };
   EXPECT_LT(leanOf(close), leanOf(far));
-  EXPECT_LT(top.countAnd(e.map(close, Ability::kReach, Effort::kLimbTorso)), top.countAnd(e.map(far, Ability::kReach, Effort::kLimbTorso)));
+  EXPECT_LT(top.countAnd(e.map(close, Ability::kReach, Effort::kLimbTorso)),
+            top.countAnd(e.map(far, Ability::kReach, Effort::kLimbTorso)));
 }
 
 // S7 (Fig. 4.13/4.14): least efforts of the two humans for the two tapes.
@@ -88,7 +89,8 @@ TEST(ScenarioS8, SofaHumanNeedsDisplacement) {
   ASSERT_FALSE(cands.empty());
   for (std::size_t i = 1; i < cands.size(); ++i) EXPECT_LE(cands[i - 1].path_length, cands[i].path_length);
   // Every candidate is within arm + torso length of the toy.
-  for (const auto& c : cands) EXPECT_LT((c.X_WB.translation().head<2>() - s.entityAabb(toy).center().head<2>()).norm(), 1.3);
+  for (const auto& c : cands)
+    EXPECT_LT((c.X_WB.translation().head<2>() - s.entityAabb(toy).center().head<2>()).norm(), 1.3);
 }
 
 // A mobile robot that cannot lean (the PR2 of the default scene): the box is out of its arm's reach

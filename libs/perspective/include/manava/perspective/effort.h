@@ -36,14 +36,14 @@ enum class TorsoTurn : std::uint8_t { kCurrent, kLeft, kRight };
 
 /// One entry of the virtual-state catalogue: a Fig. 4.7 code and how to build it.
 struct StateSpec {
-  std::string code;                  ///< "C", "T_H_L", "S_T_T_L_L" …
+  std::string code;  ///< "C", "T_H_L", "S_T_T_L_L" …
   Ability ability = Ability::kSee;
   Effort level = Effort::kNone;
   std::vector<std::string> actions;  ///< enabling actions in order, e.g. {"stand_up", "lean_forward"}
   bool standing = false;             ///< virtually stand up first (agents that can stand)
   HeadAction head = HeadAction::kCurrent;
   TorsoTurn torso = TorsoTurn::kCurrent;
-  bool lean = false;                 ///< lean forward in steps until upper-torso collision or limit
+  bool lean = false;  ///< lean forward in steps until upper-torso collision or limit
 };
 
 /// The hierarchy: level names per ability and the state catalogue.

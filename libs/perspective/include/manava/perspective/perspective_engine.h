@@ -29,9 +29,9 @@ struct VirtualState {
   const StateSpec* spec = nullptr;  ///< into the hierarchy the engine was built with
   Eigen::VectorXd q;                ///< final configuration (the deepest lean/turn step)
   Pose X_WB = Pose::Identity();
-  Pose X_WE = Pose::Identity();     ///< eye (see states)
-  double lean_rad = 0.0;            ///< lean reached (0 when none)
-  double turn_rad = 0.0;            ///< torso yaw reached
+  Pose X_WE = Pose::Identity();  ///< eye (see states)
+  double lean_rad = 0.0;         ///< lean reached (0 when none)
+  double turn_rad = 0.0;         ///< torso yaw reached
   /// Reach states: shoulder point of every arm at every swept step (the map is their union).
   std::vector<std::vector<Vec3>> p_WS_steps;
 };
@@ -40,8 +40,8 @@ struct VirtualState {
 struct ObjectSee {
   SeeStatus status = SeeStatus::kInvisible;
   int visible_cells = 0;
-  double score = 0.0;         ///< visible object rays / unoccluded object rays (0..1)
-  double fov_fraction = 0.0;  ///< visible object rays / all rays of the field of view (Eq. 4.3)
+  double score = 0.0;               ///< visible object rays / unoccluded object rays (0..1)
+  double fov_fraction = 0.0;        ///< visible object rays / all rays of the field of view (Eq. 4.3)
   std::vector<EntityId> occluders;  ///< nearest to the eye first
 };
 
@@ -54,7 +54,7 @@ struct ObjectReach {
 
 /// Place and object results of one see-state.
 struct SeeResult {
-  Bitset visible, occluded;  ///< invisible = the rest
+  Bitset visible, occluded;        ///< invisible = the rest
   std::vector<ObjectSee> objects;  ///< by entity index
 };
 /// Place and object results of one reach-state, per hand (the agent's arms in model order).
@@ -66,11 +66,11 @@ struct ReachResult {
 /// Least feasible effort of one agent for one object and ability (§4.7).
 struct LeastEffort {
   Effort effort = Effort::kNoPossibleKnown;
-  std::vector<std::string> actions;  ///< enabling actions in order
-  std::string state;                 ///< achieving virtual state code ("" when none)
-  int hand = -1;                     ///< reach: arm index in the agent's model
-  double score = 0.0;                ///< see: visible fraction in the achieving state
-  std::vector<EntityId> blockers;    ///< occluders / obstructors in the least-effort state where it is blocked
+  std::vector<std::string> actions;    ///< enabling actions in order
+  std::string state;                   ///< achieving virtual state code ("" when none)
+  int hand = -1;                       ///< reach: arm index in the agent's model
+  double score = 0.0;                  ///< see: visible fraction in the achieving state
+  std::vector<EntityId> blockers;      ///< occluders / obstructors in the least-effort state where it is blocked
   std::optional<Pose> displaced_base;  ///< Displacement: the chosen base pose
 };
 

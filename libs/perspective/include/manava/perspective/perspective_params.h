@@ -42,8 +42,8 @@ struct PerspectiveParams {
   double reach_scale = 1.0;
   /// Yaw windows by model: "human" and robot model names; others use default_window
   /// (original_code_parameters.md §5: human 120/60, JIDO 150/120, HRP2/PR2 90/60).
-  std::map<std::string, ReachWindow> reach_windows = {
-      {"human", {deg2rad(120), deg2rad(60)}}, {"jido", {deg2rad(150), deg2rad(120)}}};
+  std::map<std::string, ReachWindow> reach_windows = {{"human", {deg2rad(120), deg2rad(60)}},
+                                                      {"jido", {deg2rad(150), deg2rad(120)}}};
   ReachWindow default_window;
   /// An object within this distance of a hand counts as in hand: reach No_Effort (§5.4.1, ~2 cm).
   double in_hand_distance = 0.02;

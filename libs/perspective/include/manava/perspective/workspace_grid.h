@@ -40,12 +40,15 @@ class WorkspaceGrid {
   double cell() const { return ws_.cell; }
 
   std::size_t index(int i, int j, int k) const {
-    return static_cast<std::size_t>(i) + static_cast<std::size_t>(nx_) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny_) * static_cast<std::size_t>(k));
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(nx_) *
+               (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny_) * static_cast<std::size_t>(k));
   }
   std::array<int, 3> coords(std::size_t idx) const {
     const int i = static_cast<int>(idx % static_cast<std::size_t>(nx_));
     const std::size_t r = idx / static_cast<std::size_t>(nx_);
-    return {i, static_cast<int>(r % static_cast<std::size_t>(ny_)), static_cast<int>(r / static_cast<std::size_t>(ny_))};
+    return {i, static_cast<int>(r % static_cast<std::size_t>(ny_)),
+            static_cast<int>(r / static_cast<std::size_t>(ny_))};
   }
   bool inside(int i, int j, int k) const { return i >= 0 && j >= 0 && k >= 0 && i < nx_ && j < ny_ && k < nz_; }
   /// Cell containing world point p; false when p is outside the workspace.
