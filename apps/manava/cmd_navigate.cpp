@@ -88,13 +88,7 @@ MANAVA_COMMAND(
               ++dropped;
               continue;
             }
-            PersonSpec p;
-            p.kind = PersonSpec::Kind::kReplay;
-            p.track = t;
-            p.initial.id = t.id;
-            p.initial.p_M = t.positionAt(0.0);
-            p.initial.v_M = t.velocityAt(0.0);
-            s.people.push_back(p);
+            s.people.push_back(replayedPerson(t));
           }
           if (dropped > 0) {
             std::fprintf(

@@ -40,13 +40,7 @@ void addTracks(Scenario& s, const std::vector<Track>& tracks, const Structure* f
       for (const Vec2& p : t.p) ok = ok && free_check->clearance(s.map, p) >= 0.3;
       if (!ok) continue;  // a recorded walker would cross a wall of this map
     }
-    PersonSpec p;
-    p.kind = PersonSpec::Kind::kReplay;
-    p.track = t;
-    p.initial.id = t.id;
-    p.initial.p_M = t.positionAt(0.0);
-    p.initial.v_M = t.velocityAt(0.0);
-    s.people.push_back(std::move(p));
+    s.people.push_back(replayedPerson(t));
   }
 }
 

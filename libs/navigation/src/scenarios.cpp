@@ -7,6 +7,16 @@
 
 namespace manava::navigation {
 
+PersonSpec replayedPerson(const Track& track) {
+  PersonSpec p;
+  p.kind = PersonSpec::Kind::kReplay;
+  p.track = track;
+  p.initial.id = track.id;
+  p.initial.p_M = track.positionAt(0.0);
+  p.initial.v_M = track.velocityAt(0.0);
+  return p;
+}
+
 namespace {
 
 constexpr double kRes = 0.05;

@@ -36,6 +36,9 @@ struct Scenario {
 };
 
 /// The ten scripted scenarios of the issue, in a fixed order.
+/// A person who replays `track` (already placed on the map), starting where and how fast it starts.
+PersonSpec replayedPerson(const Track& track);
+
 std::vector<Scenario> scriptedScenarios();
 /// One scripted scenario by name (corridor_head_on, overtaking, standing_person, group_of_three,
 /// p3_beside, no_room_left, blind_corner, unknown_obstacle, wide_hall, narrow_door).
