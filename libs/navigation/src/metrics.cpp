@@ -8,6 +8,14 @@
 
 namespace manava::navigation {
 
+EncounterKind classifyEncounter(double robot_heading_rad, double person_heading_rad, const EncounterParams& p) {
+  constexpr double kEps = 1e-9;  // inclusive boundaries despite rounding in deg2rad / wrapAngle
+  const double rel = std::abs(wrapAngle(robot_heading_rad - person_heading_rad));
+  if (rel <= deg2rad(p.overtake_within_deg) + kEps) return EncounterKind::kOvertaking;
+  if (rel >= kPi - deg2rad(p.pass_within_deg) - kEps) return EncounterKind::kHeadOnPass;
+  return EncounterKind::kCrossing;
+}
+
 std::vector<TrajectorySample> resample(const std::vector<TrajectorySample>& tr, double dt) {
   if (tr.size() < 2) return tr;
   std::vector<TrajectorySample> out;
@@ -36,6 +44,11 @@ PersonState personAt(const TrajectorySample& s, double radius) {
   p.facing_rad = s.heading_rad;
   p.radius_m = radius;
   return p;
+}
+
+/// The robot's direction of motion, or its facing while (almost) standing.
+double robotHeading(const TrajectorySample& s, double moving_mps) {
+  return s.v_M.norm() >= moving_mps ? std::atan2(s.v_M.y(), s.v_M.x()) : s.heading_rad;
 }
 
 bool narrowAt(const MetricsContext& c, const Vec2& p) {
@@ -101,9 +114,15 @@ void personEvents(const MetricsContext& c, const std::vector<TrajectorySample>& 
       ++m.discomfort.unexpected;
       m.discomfort.weighted_unexpected += h.moving(moving) ? W[4] : W[5];
     }
-    // Passes of a moving person: the robot's longitudinal coordinate changes sign nearby.
-    if (have_prev && h.moving(moving) && ((prev_local.x() > 0) != (q.x() > 0)) &&
-        (R.proximity.social.contains(q) || R.proximity.social.contains(prev_local))) {
+    // Encounters with a moving person: the robot's longitudinal coordinate changes sign nearby
+    // (closest approach along the person's heading). Only head-on passes and overtakings have a
+    // side convention; crossing the person's flow is counted apart (spec anchors, passing side).
+    const bool encounter = have_prev && h.moving(moving) && ((prev_local.x() > 0) != (q.x() > 0)) &&
+                           (R.proximity.social.contains(q) || R.proximity.social.contains(prev_local));
+    const bool crossing = encounter && classifyEncounter(robotHeading(robot[k], moving), h.heading(moving),
+                                                         c.encounter) == EncounterKind::kCrossing;
+    if (crossing) ++m.crossings;
+    if (encounter && !crossing) {
       ++m.passes;
       lateral.push_back(std::abs(q.y()));
       // Ideal side: the person's left in right-hand traffic, unless it lacked room (C-rules first).
@@ -277,6 +296,7 @@ std::vector<std::pair<std::string, double>> metricFields(const Metrics& m) {
           {"social_time_s", m.social_time_s},
           {"passes", m.passes},
           {"correct_side_passes", m.correct_side_passes},
+          {"crossings", m.crossings},
           {"min_lateral_pass_m", m.min_lateral_pass_m},
           {"mean_lateral_pass_m", m.mean_lateral_pass_m},
           {"narrow_crossings", m.narrow_crossings},

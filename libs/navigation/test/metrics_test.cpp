@@ -1,5 +1,5 @@
-// Social metrics on hand-made trajectories: zone times, passes and their side, the weighted
-// discomfort weights, collision attribution.
+// Social metrics on hand-made trajectories: zone times, passes and their side, crossings of a
+// flow (no side convention), the weighted discomfort weights, collision attribution.
 #include "manava/navigation/metrics.h"
 
 #include <gtest/gtest.h>
@@ -122,6 +122,81 @@ TEST(Metrics, OvertakingOnTheRightFromBehindWeighsW8) {
   EXPECT_EQ(bad.passes, 1);
   EXPECT_EQ(bad.correct_side_passes, 0);
   EXPECT_DOUBLE_EQ(bad.discomfort.weighted_unintuitive, 3.0);
+}
+
+TEST(Metrics, OvertakingOnThePersonsRightIsWrongAndCountsAsAPass) {
+  // Same direction (relative heading 0°): an overtaking. On the person's right (y = 4.2, inside
+  // the 1.5 m social side) it is a pass, not a crossing, and a III event from behind (W8 = 3).
+  Fixture f;
+  const Metrics m = f.compute(runWith(line({1, 4.2}, {1, 0}, 14, 0), line({5, 5}, {0.5, 0}, 14, 0)));
+  EXPECT_EQ(m.passes, 1);
+  EXPECT_EQ(m.crossings, 0);
+  EXPECT_EQ(m.correct_side_passes, 0);
+  EXPECT_EQ(m.discomfort.unintuitive, 1);
+  EXPECT_DOUBLE_EQ(m.discomfort.weighted_unintuitive, 3.0);
+}
+
+TEST(Metrics, CrossingAFlowIsNeitherAPassNorAWrongSideEvent) {
+  // The person walks +x at 1 m/s from (7.5, 5); the robot walks +y at 1 m/s from (11, 0.5):
+  // perpendicular headings (90°). At t = 3.5 s the person reaches x = 11 with the robot 1 m to
+  // their right at (11, 4), inside the social region: the robot's x in the person's frame changes
+  // sign, which used to count as a wrong-side pass from the front (III, W10 = 1).
+  Fixture f;
+  const SimResult r = runWith(line({11, 0.5}, {0, 1}, 8, 0), line({7.5, 5}, {1, 0}, 8, 0));
+  const Metrics m = f.compute(r);
+  EXPECT_EQ(m.crossings, 1);
+  EXPECT_EQ(m.passes, 0);
+  EXPECT_EQ(m.correct_side_passes, 0);
+  EXPECT_EQ(m.discomfort.unintuitive, 0);
+  EXPECT_DOUBLE_EQ(m.discomfort.weighted_unintuitive, 0.0);
+  EXPECT_EQ(m.min_lateral_pass_m, 0.0);  // crossings do not enter the lateral pass offsets
+  // With a 90° pass threshold the same run is a (wrong-side) head-on pass again.
+  const Metrics wide = computeMetrics(
+      r, MetricsContext{f.map, f.structure, f.rules, 20.0, 0.1, EncounterParams{.pass_within_deg = 90.0}});
+  EXPECT_EQ(wide.crossings, 0);
+  EXPECT_EQ(wide.passes, 1);
+  EXPECT_EQ(wide.correct_side_passes, 0);
+  EXPECT_DOUBLE_EQ(wide.discomfort.weighted_unintuitive, 1.0);
+}
+
+TEST(Metrics, EncounterThresholdsAreInclusiveAtTheirBoundaries) {
+  const EncounterParams p;  // 45° / 45°
+  EXPECT_EQ(classifyEncounter(0.0, kPi, p), EncounterKind::kHeadOnPass);
+  EXPECT_EQ(classifyEncounter(deg2rad(135.0), 0.0, p), EncounterKind::kHeadOnPass);   // boundary
+  EXPECT_EQ(classifyEncounter(deg2rad(-135.0), 0.0, p), EncounterKind::kHeadOnPass);  // both sides
+  EXPECT_EQ(classifyEncounter(deg2rad(134.9), 0.0, p), EncounterKind::kCrossing);
+  EXPECT_EQ(classifyEncounter(deg2rad(45.0), 0.0, p), EncounterKind::kOvertaking);  // boundary
+  EXPECT_EQ(classifyEncounter(deg2rad(-45.0), 0.0, p), EncounterKind::kOvertaking);
+  EXPECT_EQ(classifyEncounter(deg2rad(45.1), 0.0, p), EncounterKind::kCrossing);
+  EXPECT_EQ(classifyEncounter(deg2rad(90.0), 0.0, p), EncounterKind::kCrossing);
+  // Wrap-around: 170° and -170° are 20° apart (same direction).
+  EXPECT_EQ(classifyEncounter(deg2rad(170.0), deg2rad(-170.0), p), EncounterKind::kOvertaking);
+  EXPECT_EQ(classifyEncounter(deg2rad(100.0), deg2rad(-100.0), p), EncounterKind::kHeadOnPass);  // 160°
+  const EncounterParams narrow{.pass_within_deg = 10.0, .overtake_within_deg = 10.0};
+  EXPECT_EQ(classifyEncounter(deg2rad(170.0), 0.0, narrow), EncounterKind::kHeadOnPass);
+  EXPECT_EQ(classifyEncounter(deg2rad(169.0), 0.0, narrow), EncounterKind::kCrossing);
+  EXPECT_EQ(classifyEncounter(deg2rad(10.0), 0.0, narrow), EncounterKind::kOvertaking);
+  EXPECT_EQ(classifyEncounter(deg2rad(11.0), 0.0, narrow), EncounterKind::kCrossing);
+}
+
+TEST(Metrics, TrajectoriesJustInsideAndOutsideTheThresholds) {
+  // The person walks -x at 1 m/s from (14, 5) (their left is -y); the robot heads 136° / 134° away
+  // from the person's heading (44° / 46° off opposite) at 1 m/s and is at (10, 4), 1 m on the
+  // person's left, when the person reaches x = 10 at t = 4 s.
+  Fixture f;
+  const auto run = [&](double rel_deg) {
+    const double a = kPi - deg2rad(rel_deg);  // robot heading; |a - pi| = rel_deg
+    const Vec2 v(std::cos(a), std::sin(a));
+    return f.compute(runWith(line(Vec2(10, 4) - 4.0 * v, v, 8, 0), line({14, 5}, {-1, 0}, 8, kPi)));
+  };
+  const Metrics in = run(136.0);
+  EXPECT_EQ(in.passes, 1);
+  EXPECT_EQ(in.crossings, 0);
+  EXPECT_EQ(in.correct_side_passes, 1);
+  const Metrics out = run(134.0);
+  EXPECT_EQ(out.passes, 0);
+  EXPECT_EQ(out.crossings, 1);
+  EXPECT_EQ(out.discomfort.unintuitive, 0);
 }
 
 TEST(Metrics, CollisionsAreAttributedToWhoClosedTheGap) {

@@ -15,7 +15,7 @@ namespace manava::navigation {
 struct DiscomfortBreakdown {
   int physical = 0;     ///< I: entries into personal/intimate space
   int unexpected = 0;   ///< II: appearing inside personal space from an unseen position
-  int unintuitive = 0;  ///< III: passing on the wrong side within the social region
+  int unintuitive = 0;  ///< III: a head-on pass or overtaking on the wrong side within the social region
   double weighted_physical = 0.0;
   double weighted_unexpected = 0.0;
   double weighted_unintuitive = 0.0;
@@ -34,8 +34,9 @@ struct Metrics {
   double intimate_time_s = 0.0;
   double personal_time_s = 0.0;  ///< inside personal (not intimate) space
   double social_time_s = 0.0;    ///< inside social (not personal) space
-  int passes = 0;                ///< passes of moving people within their social region
+  int passes = 0;                ///< head-on passes and overtakings of moving people within their social region
   int correct_side_passes = 0;
+  int crossings = 0;                ///< encounters crossing the person's flow (no side convention; not in passes)
   double min_lateral_pass_m = 0.0;  ///< smallest |lateral offset| at a pass (0 without passes)
   double mean_lateral_pass_m = 0.0;
   int narrow_crossings = 0;            ///< narrow/door/corridor IBLs crossed by the robot
@@ -58,6 +59,20 @@ struct Metrics {
   static constexpr double kRobotClosingMps = 0.1;
 };
 
+/// How a close encounter is classified at its passing moment (spec anchors "Passing-side
+/// correctness": only passing and overtaking events have a side convention).
+enum class EncounterKind { kHeadOnPass, kOvertaking, kCrossing };
+
+/// Angle thresholds on the relative heading |robot heading − person heading| in [0°, 180°].
+struct EncounterParams {
+  double pass_within_deg = 45.0;      ///< ≥ 180° − this (near opposite headings): head-on pass
+  double overtake_within_deg = 45.0;  ///< ≤ this (near equal headings): overtaking; between: crossing
+};
+
+/// Classifies by relative heading; both boundaries are inclusive (exactly 45° off is a pass /
+/// an overtaking with the defaults).
+EncounterKind classifyEncounter(double robot_heading_rad, double person_heading_rad, const EncounterParams& p = {});
+
 /// What the metrics need besides the run: the true map (walls for visibility and collisions),
 /// its structure (narrow vs open, IBLs), the rules (zones, weights, traffic side).
 struct MetricsContext {
@@ -66,6 +81,7 @@ struct MetricsContext {
   const RuleSet& rules;
   double shortest_length_m = 0.0;
   double resample_dt_s = 0.1;
+  EncounterParams encounter{};
 };
 
 /// Resamples a trajectory at a fixed step by linear interpolation (inactive samples stay inactive).
