@@ -34,6 +34,23 @@ std::vector<Vec2> planRoute(navigation::SocialPlanner& planner, const WorldView&
   return r.path_M;
 }
 
+/// Vertex spacing of the search path (the planner's and the deviation paths are already this dense).
+constexpr double kSearchPathStepM = 0.1;
+
+/// The polyline with points inserted so that no segment is longer than `step_m`.
+std::vector<Vec2> resample(const std::vector<Vec2>& path, double step_m) {
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (i > 0) {
+      const Vec2 d = path[i] - path[i - 1];
+      const int n = static_cast<int>(std::ceil(d.norm() / step_m));
+      for (int k = 1; k < n; ++k) out.push_back(path[i - 1] + d * (static_cast<double>(k) / n));
+    }
+    out.push_back(path[i]);
+  }
+  return out;
+}
+
 }  // namespace
 
 RobotCommand PathFollower::command(const navigation::RobotState& r, double v) {
@@ -102,8 +119,12 @@ void GuideController::planSearch(const WorldView& view) {
     r = search_->search(rq);
   }
   plan_ms_.push_back(nowMs() - t0);
-  follower_.setPath(r.status == navigation::SearchStatus::kFound ? search_->shortcut(r.path_M, rules_.robot.radius_m)
-                                                                 : std::vector<Vec2>{view.robot.p_M});
+  // The string-pulled path has long straight segments; PathFollower tracks progress by the
+  // nearest vertex, so on a 1.7 m segment it would steer back to the first vertex once 0.5 m
+  // past it and dither short of the last seen place (a doorway). Resample it densely.
+  follower_.setPath(r.status == navigation::SearchStatus::kFound
+                        ? resample(search_->shortcut(r.path_M, rules_.robot.radius_m), kSearchPathStepM)
+                        : std::vector<Vec2>{view.robot.p_M});
   fetch_from_ = 0;
 }
 

@@ -193,6 +193,36 @@ TEST(Guide, LeavingForGoodEndsTheTourAfterTheTimeout) {
   EXPECT_NEAR(r.sim.time_s, r.states.back().t_s, 0.11);
 }
 
+// Regression: the last seen place lies in the door of the hall (wall at y = 9 m, door x 14-15.5 m).
+// The robot used to dither ~1.5 m short of it (the follower steered back to the first vertex of
+// the long string-pulled search segment), so the tour ended by the 45 s timeout instead.
+TEST(Guide, LeavingForGoodThroughTheDoorReachesTheLastSeenPlaceAndBreaksOnTheSearchTimeout) {
+  const GuideRun r = run("leave_for_good");
+  SCOPED_TRACE(describe(r));
+  ASSERT_FALSE(r.searches.empty());
+  const double t_search = r.searches.front().first;
+  const Vec2 last_seen = r.searches.front().second;
+  EXPECT_GT(last_seen.y(), 9.0);  // the scenario still exercises the doorway
+  EXPECT_GT(last_seen.x(), 14.0);
+  EXPECT_LT(last_seen.x(), 15.5);
+  double closest = 1e18;
+  for (const auto& s : r.sim.robot) {
+    if (s.t_s >= t_search) closest = std::min(closest, (s.p_M - last_seen).norm());
+  }
+  EXPECT_LT(closest, params().last_seen_radius_m);
+  ASSERT_FALSE(r.states.empty());
+  const StateChange& last = r.states.back();
+  EXPECT_EQ(last.state, GuideState::kBreak);
+  const auto by_search = std::find_if(params().transitions.begin(), params().transitions.end(), [](const auto& t) {
+    return t.from == GuideState::kSearch && t.to == GuideState::kBreak && t.trigger == Trigger::kAtLastSeen;
+  });
+  ASSERT_NE(by_search, params().transitions.end());
+  EXPECT_EQ(last.reason, by_search->reason);
+  // Well before the 45 s no-guiding timeout: search entry + travel + the 8 s hold.
+  EXPECT_LT(last.t_s - t_search, 20.0);
+  EXPECT_GE(last.t_s - t_search, by_search->hold_s - 1e-6);
+}
+
 TEST(Guide, DeterministicForASeed) {
   const GuideRun a = run("random", 5, true);
   const GuideRun b = run("random", 5, true);
