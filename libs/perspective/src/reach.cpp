@@ -260,38 +260,62 @@ void rewalk(const ReachContext& ctx, ReachWalk& w, ReachCache& cache) {
   // Whole cube inside the grid: no bounds tests.
   const bool inside =
       o[0] - h >= 0 && o[1] - h >= 0 && o[2] - h >= 0 && o[0] + h < dims[0] && o[1] + h < dims[1] && o[2] + h < dims[2];
-  // Owners as bytes when the scene is small (the grid then stays in cache), else as ints.
-  const auto walk = [&](const auto* own_codes, auto decode) {
-    for (std::size_t i = 0; i < ne_entries; ++i) {
-      const StencilEntry& e = E[i];
-      bool in = inside;
-      if (!inside) {
-        const int x = o[0] + e.dx, y = o[1] + e.dy, z = o[2] + e.dz;
-        in = x >= 0 && y >= 0 && z >= 0 && x < dims[0] && y < dims[1] && z < dims[2];
+  // Owners as bytes when the scene is small (the grid then stays in cache), else as ints. `decode`
+  // maps an owner to its blocker value with `free_v` for free and own cells; a cell is reachable
+  // when its inherited blocker is free or its own owner (a cell of the same object does not block
+  // it): `b == free_v || b == own` (own == free_v implies the first). Bits are set without a branch.
+  const auto walk = [&]<bool kInside>(const auto* own_codes, auto decode, std::int32_t free_v) {
+    // Everything the loop reads in locals: the bit stores below may alias anything behind a reference.
+    const int ox = o[0], oy = o[1], oz = o[2];
+    const unsigned nx = static_cast<unsigned>(dims[0]), ny = static_cast<unsigned>(dims[1]),
+                   nz = static_cast<unsigned>(dims[2]);
+    const StencilEntry* const ent = E;
+    const std::ptrdiff_t* const lin = L;
+    std::int32_t* const ps = pass;
+    Bitset::Word* const rwl = rw;
+    Bitset::Word* const owl = ow;
+    const std::ptrdiff_t org = origin - base_bit;
+    const std::size_t count = ne_entries;
+    for (std::size_t i = 0; i < count; ++i) {
+      const StencilEntry& e = ent[i];
+      const int par = e.parent;
+      const std::int32_t b = par >= 0 ? ps[par] : free_v;
+      if constexpr (!kInside) {
+        if (!(static_cast<unsigned>(ox + e.dx) < nx && static_cast<unsigned>(oy + e.dy) < ny &&
+              static_cast<unsigned>(oz + e.dz) < nz)) {
+          ps[i] = b;
+          continue;
+        }
       }
-      std::int32_t own = kFree;
-      const std::ptrdiff_t c = origin + L[i];
-      if (in) {
-        own = decode(own_codes[static_cast<std::size_t>(c)]);
-      }
-      // Blocker: the first occupied foreign cell on the line from the shoulder (a cell of the same
-      // object as this one does not block it, ambiguity §7.6; the chain keeps the first blocker).
-      const std::int32_t b = e.parent >= 0 ? pass[e.parent] : kFree;
-      pass[i] = b != kFree ? b : own;
-      if (!in) continue;
-      const std::size_t bit = static_cast<std::size_t>(c - base_bit);
-      if (b == kFree || (own != kFree && b == own))
-        rw[bit >> 6] |= Bitset::Word{1} << (bit & 63);
+      const std::size_t bit = static_cast<std::size_t>(org + lin[i]);
+      const std::int32_t own = decode(own_codes[bit + static_cast<std::size_t>(base_bit)]);
+      // Blocker: the first occupied foreign cell on the line from the shoulder (ambiguity §7.6;
+      // the chain keeps the first blocker).
+      ps[i] = b != free_v ? b : own;
+      const Bitset::Word m = Bitset::Word{1} << (bit & 63);
+      if (b == free_v || b == own)
+        rwl[bit >> 6] |= m;
       else
-        ow[bit >> 6] |= Bitset::Word{1} << (bit & 63);
+        owl[bit >> 6] |= m;
     }
   };
+  const auto run = [&](const auto* own_codes, auto decode, std::int32_t free_v) {
+    if (inside)
+      walk.template operator()<true>(own_codes, decode, free_v);
+    else
+      walk.template operator()<false>(own_codes, decode, free_v);
+  };
   if (!grid.ownerCodes().empty()) {
+    // Blockers stay byte codes (0 = free or the agent's own cell) through a table.
     const std::uint8_t self_c = static_cast<std::uint8_t>(self + 1);
-    walk(grid.ownerCodes().data(),
-         [self_c](std::uint8_t o) { return o == 0 || o == self_c ? kFree : static_cast<std::int32_t>(o) - 1; });
+    std::array<std::uint8_t, 256> map;
+    for (int k = 0; k < 256; ++k) map[static_cast<std::size_t>(k)] = k == self_c ? 0 : static_cast<std::uint8_t>(k);
+    const std::uint8_t* mp = map.data();
+    run(
+        grid.ownerCodes().data(), [mp](std::uint8_t v) { return static_cast<std::int32_t>(mp[v]); }, 0);
   } else {
-    walk(owners.data(), [self](std::int32_t o) { return o == self ? kFree : o; });
+    run(
+        owners.data(), [self](std::int32_t v) { return v == self ? kFree : v; }, kFree);
   }
 }
 
