@@ -330,6 +330,7 @@ void GuidedPerson::step(const navigation::WorldView& view, navigation::PersonSta
         }
         if (!path_.empty() && path_next_ < path_.size()) {
           walkPath(view, self, ph->speed_mps);
+          faceGuideWhenStanding(view, self);
           break;
         }
       }
@@ -337,14 +338,22 @@ void GuidedPerson::step(const navigation::WorldView& view, navigation::PersonSta
       if (v.norm() > ph->speed_mps) v = v.normalized() * ph->speed_mps;
       if (v.norm() < 0.05) v = Vec2::Zero();
       moveToward(view, self, v);
-      if (self.v_M.norm() < 0.2) {
-        // Standing beside or behind the robot: turn toward the robot's direction of travel.
-        self.facing_rad =
-            wrapAngle(self.facing_rad + std::clamp(wrapAngle(view.robot.theta_rad - self.facing_rad), -0.15, 0.15));
-      }
+      faceGuideWhenStanding(view, self);
       break;
     }
   }
+}
+
+void GuidedPerson::faceGuideWhenStanding(const navigation::WorldView& view, navigation::PersonState& self) const {
+  if (self.v_M.norm() >= 0.2) return;  // walking: the facing is the direction of motion (moveToward)
+  // Standing with the guide (beside or behind it, or held up by a wall or a door jamb on the way
+  // there): a person waiting for the guide faces it; once the guide moves off it turns to the
+  // guide's direction of travel. Both at 0.15 rad per cycle.
+  const Vec2 to_robot = view.robot.p_M - self.p_M;
+  const bool robot_stopped = view.robot.v_mps < 0.2;
+  const double want =
+      robot_stopped && to_robot.norm() > 1e-6 ? std::atan2(to_robot.y(), to_robot.x()) : view.robot.theta_rad;
+  self.facing_rad = wrapAngle(self.facing_rad + std::clamp(wrapAngle(want - self.facing_rad), -0.15, 0.15));
 }
 
 }  // namespace manava::guide

@@ -223,6 +223,25 @@ TEST(Guide, LeavingForGoodThroughTheDoorReachesTheLastSeenPlaceAndBreaksOnTheSea
   EXPECT_GE(last.t_s - t_search, by_search->hold_s - 1e-6);
 }
 
+// Regression (docs/guide.md §7): stochastic `disappear`, seed 10. After the search the robot waits in
+// the hall's door with the person held up by the door jamb about 0.7 m beside-behind it. The
+// standing person used to keep its stale walking heading (away from the robot), so the belief never
+// re-entered the resume region and the run ended by the 45 s break timeout; a person standing with
+// a waiting guide now faces it, the robot resumes and the tour ends at the goal with the person.
+TEST(Guide, StandingPersonBesideTheRobotInTheDoorFacesItAndTheTourResumes) {
+  const GuideRun r = run("disappear", 10, true);
+  SCOPED_TRACE(describe(r));
+  ASSERT_TRUE(inOrder(r, {GuideState::kSearch, GuideState::kWait, GuideState::kGuide}));
+  EXPECT_FALSE(has(r, GuideState::kBreak));
+  EXPECT_FALSE(r.metrics.broke_off);
+  EXPECT_TRUE(r.metrics.robot_at_goal);
+  EXPECT_TRUE(r.metrics.goal_reached);
+  // No wait lasts anywhere near the 45 s timeout.
+  for (std::size_t i = 0; i + 1 < r.states.size(); ++i) {
+    if (r.states[i].state == GuideState::kWait) EXPECT_LT(r.states[i + 1].t_s - r.states[i].t_s, 10.0);
+  }
+}
+
 TEST(Guide, DeterministicForASeed) {
   const GuideRun a = run("random", 5, true);
   const GuideRun b = run("random", 5, true);

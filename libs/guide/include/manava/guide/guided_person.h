@@ -72,6 +72,9 @@ class GuidedPerson : public navigation::PersonBehaviour {
                                   PersonPhase::Place place);
   bool walkPath(const navigation::WorldView& view, navigation::PersonState& self, double speed);
   void moveToward(const navigation::WorldView& view, navigation::PersonState& self, const Vec2& desired_v);
+  /// Standing (< 0.2 m/s) in a keep-offset phase: turn toward the guide while it stands, else toward
+  /// its direction of travel (0.15 rad per cycle).
+  void faceGuideWhenStanding(const navigation::WorldView& view, navigation::PersonState& self) const;
 
   std::string name_;
   std::vector<PersonPhase> program_;
