@@ -272,6 +272,9 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
     fan.mask.clear();
     fan.vis_steps.clear();
     fan.rec.clear();
+    // The eye's cell, when it lies in the grid: every ray then starts there at t = 0.
+    int eye_ijk[3];
+    const bool eye_in = DdaCursor::cellOf(grid, eye, eye_ijk);
     const std::size_t max_rays = static_cast<std::size_t>(n_el) * static_cast<std::size_t>(n_az);
     fan.dir.reserve(max_rays);
     fan.mask.reserve(max_rays);
@@ -294,7 +297,8 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
           T last = free_c;
           std::uint32_t steps = 0, vis_steps = 0;
           DdaCursor cur;
-          if (cur.start(grid, eye, d_W, params.max_view_distance)) {
+          if (eye_in ? cur.startInside(grid, eye, d_W, params.max_view_distance, eye_ijk)
+                     : cur.start(grid, eye, d_W, params.max_view_distance)) {
             bool more = true;
             // Up to and including the first hit: seen.
             if (m == 1) {

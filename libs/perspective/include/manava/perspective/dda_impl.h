@@ -73,6 +73,71 @@ class DdaCursor {
     dz_ = dstep[2];
     return true;
   }
+  /// Where start() puts a segment that begins inside the grid: false when p0 is outside
+  /// [min, min + n * cell) on some axis; else its cell, as start() computes it (t0 = 0).
+  static bool cellOf(const WorkspaceGrid& grid, const Vec3& p0, int ijk[3]) {
+    const world::Workspace& ws = grid.workspace();
+    const auto n = grid.dims();
+    const double c = ws.cell;
+    for (int a = 0; a < 3; ++a) {
+      if (!(p0[a] >= ws.min[a] && p0[a] < ws.min[a] + n[a] * c)) return false;
+      const double x = (p0[a] - ws.min[a]) / c;  // start(): p0 + 0 * d, the same up to the sign of a zero
+      ijk[a] = std::clamp(static_cast<int>(std::floor(x)), 0, n[a] - 1);
+    }
+    return true;
+  }
+  /// start() for a p0 inside the grid whose cell is ijk (from cellOf): the entry time is 0 and
+  /// the entry cell known, so only the far face of each axis is intersected. Same state and
+  /// answer as start().
+  bool startInside(const WorkspaceGrid& grid, const Vec3& p0, const Vec3& d, double t_max, const int ijk[3]) {
+    const world::Workspace& ws = grid.workspace();
+    const auto n = grid.dims();
+    const double c = ws.cell;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    t1_ = t_max;
+    const std::ptrdiff_t stride[3] = {1, static_cast<std::ptrdiff_t>(n[0]), static_cast<std::ptrdiff_t>(n[0]) * n[1]};
+    double t_next[3], t_delta[3];
+    int rem[3];
+    std::ptrdiff_t dstep[3];
+    for (int a = 0; a < 3; ++a) {
+      const int i = ijk[a];
+      if (d[a] > 1e-15) {
+        t1_ = std::min(t1_, (ws.min[a] + n[a] * c - p0[a]) / d[a]);
+        rem[a] = n[a] - 1 - i;
+        dstep[a] = stride[a];
+        t_delta[a] = c / d[a];
+        t_next[a] = (ws.min[a] + (i + 1) * c - p0[a]) / d[a];
+      } else if (d[a] < -1e-15) {
+        t1_ = std::min(t1_, (ws.min[a] - p0[a]) / d[a]);
+        rem[a] = i;
+        dstep[a] = -stride[a];
+        t_delta[a] = -c / d[a];
+        t_next[a] = (ws.min[a] + i * c - p0[a]) / d[a];
+      } else {
+        if (std::abs(d[a]) >= 1e-15)
+          t1_ = std::min(t1_, std::max((ws.min[a] - p0[a]) / d[a], (ws.min[a] + n[a] * c - p0[a]) / d[a]));
+        rem[a] = 0;
+        dstep[a] = 0;
+        t_delta[a] = kInf;
+        t_next[a] = kInf;
+      }
+    }
+    idx_ = grid.index(ijk[0], ijk[1], ijk[2]);
+    t_ = 0.0;
+    tx_ = t_next[0];
+    ty_ = t_next[1];
+    tz_ = t_next[2];
+    dtx_ = t_delta[0];
+    dty_ = t_delta[1];
+    dtz_ = t_delta[2];
+    rx_ = rem[0];
+    ry_ = rem[1];
+    rz_ = rem[2];
+    dx_ = dstep[0];
+    dy_ = dstep[1];
+    dz_ = dstep[2];
+    return !(0.0 > t1_);
+  }
   std::size_t idx() const { return idx_; }
   double t() const { return t_; }
   /// Moves to the next cell; false at the end of the segment or the grid. The axis is the one of
