@@ -150,6 +150,9 @@ struct SeeFan {
   std::vector<std::uint32_t> vis_steps;
   std::vector<RayRecord> rec;
   std::vector<std::vector<std::uint8_t>> count;  ///< [member][cell]
+  /// [member]: cells [first, second) outside which count is zero (whole z-layers of the grid), so
+  /// the next computation clears and reads only these.
+  std::vector<std::pair<std::size_t, std::size_t>> dirty;
 };
 struct SeeFans {
   std::vector<SeeFan> fans;

@@ -140,9 +140,13 @@ inline bool segmentHitsBox(const Vec3& p, const Vec3& d, double t_max, const Aab
 
 /// The visible cells of a fan member are those its rays saw at least once: bits from the
 /// per-cell ray counts, written word by word in cell order (the marching loops then only count).
-void visibleFromCounts(const std::uint8_t* cnt, std::size_t n, Bitset::Word* w) {
-  const std::size_t full = n / 64;
-  for (std::size_t i = 0; i < full; ++i) {
+/// Only the cells [lo, hi) can have counts; the words outside them are zeroed.
+void visibleFromCounts(const std::uint8_t* cnt, std::size_t n, std::size_t lo, std::size_t hi, Bitset::Word* w) {
+  const std::size_t nw = (n + 63) / 64, full = n / 64;
+  const std::size_t wlo = lo < hi ? lo / 64 : 0, whi = lo < hi ? std::min(nw, (hi + 63) / 64) : 0;
+  std::fill(w, w + wlo, Bitset::Word{0});
+  std::fill(w + whi, w + nw, Bitset::Word{0});
+  for (std::size_t i = wlo; i < std::min(whi, full); ++i) {
     const std::uint8_t* c = cnt + i * 64;
 #if defined(__SSE2__)
     const __m128i z = _mm_setzero_si128();
@@ -157,7 +161,7 @@ void visibleFromCounts(const std::uint8_t* cnt, std::size_t n, Bitset::Word* w) 
     w[i] = b;
 #endif
   }
-  if (n % 64) {
+  if (n % 64 && whi > full) {
     Bitset::Word b = 0;
     for (std::size_t k = 0; k < n % 64; ++k) b |= Bitset::Word{cnt[full * 64 + k] != 0} << k;
     w[full] = b;
@@ -249,6 +253,10 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
     Bitset::Word* occ[64];
     std::uint8_t* cnt[64];
     fan.count.resize(m);
+    fan.dirty.resize(m);
+    // Per member, the smallest and largest start / last-seen cell of its rays: a ray's z layer is
+    // monotone along it, so every cell it counts lies in the z layers between these.
+    std::size_t seen_lo[64], seen_hi[64];
     for (std::size_t k = 0; k < m; ++k) {
       SeeResult& r = out[static_cast<std::size_t>(members[k])];
       if (r.visible.size() != n) r.visible = Bitset(n);  // overwritten from the counts below
@@ -257,8 +265,18 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
       else
         r.occluded.clear();
       occ[k] = r.occluded.words().data();
-      fan.count[k].assign(n, 0);
-      cnt[k] = fan.count[k].data();
+      std::vector<std::uint8_t>& ck = fan.count[k];
+      if (ck.size() != n) {
+        ck.assign(n, 0);
+      } else {
+        const auto [lo, hi] = fan.dirty[k];
+        if (lo < std::min(hi, n))
+          std::fill(ck.begin() + static_cast<std::ptrdiff_t>(lo),
+                    ck.begin() + static_cast<std::ptrdiff_t>(std::min(hi, n)), std::uint8_t{0});
+      }
+      cnt[k] = ck.data();
+      seen_lo[k] = n;
+      seen_hi[k] = 0;
     }
     const int n_el = static_cast<int>(std::floor((el_hi - el_lo) / step)) + 1;
     const int n_az = static_cast<int>(std::floor((az_hi - az_lo) / step)) + 1;
@@ -300,6 +318,8 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
           if (eye_in ? cur.startInside(grid, eye, d_W, params.max_view_distance, eye_ijk)
                      : cur.start(grid, eye, d_W, params.max_view_distance)) {
             bool more = true;
+            const std::size_t first_idx = cur.idx();
+            std::size_t seen_idx = first_idx;
             // Up to and including the first hit: seen.
             if (m == 1) {
               std::uint8_t* cn = cnt[0];
@@ -311,6 +331,7 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
                 cn[idx] = static_cast<std::uint8_t>(cn[idx] + (cn[idx] != 255));
                 if (o != free_c) {
                   vis_steps = steps;
+                  seen_idx = idx;
                   hit_yet = true;
                   last = o;
                   ro.add(decode(o), static_cast<float>(cur.t()));
@@ -331,6 +352,7 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
                 }
                 if (o != free_c) {
                   vis_steps = steps;
+                  seen_idx = idx;
                   hit_yet = true;
                   last = o;
                   ro.add(decode(o), static_cast<float>(cur.t()));
@@ -338,6 +360,13 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
                   break;
                 }
               } while ((more = cur.next()));
+            }
+            if (!hit_yet) seen_idx = cur.idx();  // the last cell (next() left it in place)
+            const std::size_t ray_lo = std::min(first_idx, seen_idx), ray_hi = std::max(first_idx, seen_idx);
+            for (std::uint64_t mm = mask; mm; mm &= mm - 1) {
+              const int k = std::countr_zero(mm);
+              seen_lo[k] = std::min(seen_lo[k], ray_lo);
+              seen_hi[k] = std::max(seen_hi[k], ray_hi);
             }
             // Behind it: occluded; the entities met are recorded.
             if (hit_yet && more) {
@@ -385,7 +414,12 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
     }
     for (std::size_t k = 0; k < m; ++k) {
       SeeResult& r = out[static_cast<std::size_t>(members[k])];
-      visibleFromCounts(cnt[k], n, r.visible.words().data());
+      // Whole z layers between the extreme cells (empty when no ray counted).
+      const std::size_t layer = static_cast<std::size_t>(grid.dims()[0]) * static_cast<std::size_t>(grid.dims()[1]);
+      const std::size_t lo = seen_lo[k] <= seen_hi[k] ? seen_lo[k] / layer * layer : 0,
+                        hi = seen_lo[k] <= seen_hi[k] ? std::min(n, (seen_hi[k] / layer + 1) * layer) : 0;
+      fan.dirty[k] = {lo, hi};
+      visibleFromCounts(cnt[k], n, lo, hi, r.visible.words().data());
       r.occluded.subtract(r.visible);  // visible wins when rays disagree (ambiguity §7.4)
       finishSeeMember(ctx, fan, k, r, sc);
     }
@@ -426,6 +460,10 @@ bool updateSee(const SeeContext& ctx, const Aabb& box, SeeFans& fans, SeeScratch
                 r->occluded.reset(idx);
               }
               c = static_cast<std::uint8_t>(c + (c != 255));
+              auto& d = fan.dirty[static_cast<std::size_t>(k)];
+              if (d.first >= d.second) d = {idx, idx + 1};
+              d.first = std::min(d.first, idx);
+              d.second = std::max(d.second, idx + 1);
             } else {
               if (c == 255) {
                 saturated = true;

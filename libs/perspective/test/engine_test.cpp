@@ -231,6 +231,35 @@ TEST(Incremental, EqualsFullRecomputeAfterRandomEdits) {
   }
 }
 
+// A warm engine (count arrays and walks reused, cleared only where the last computation and the
+// updates since touched them) must equal a fresh one after edits that move where its rays go.
+TEST(Incremental, WarmComputeAllAfterUpdatesEqualsFresh) {
+  Rng rng(5);
+  world::Scene s = test::sceneFromText(randomScene(rng));
+  PerspectiveEngine warm(s);
+  warm.computeAll();
+  const auto objs = warm.objects();
+  for (int edit = 0; edit < 4; ++edit) {
+    const EntityId o = objs[static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(objs.size()) - 1))];
+    Pose X = s.entity(o).X_WE;
+    X.translation() += Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), 0);
+    s.setEntityPose(o, X);
+    warm.update({{o}, {}, {}});
+    const AgentId a(static_cast<std::uint32_t>(edit % 2));
+    ASSERT_TRUE(s.setAgentJoint(a, "neck_pan", rng.uniform(-0.8, 0.8)));
+    Pose B = s.agent(AgentId(1)).X_WB;
+    B.translation() += Vec3(rng.uniform(-0.1, 0.1), rng.uniform(0.0, 0.1), 0);
+    s.setAgentBase(AgentId(1), B);
+    warm.update({{}, {AgentId(1)}, {a}});
+    warm.computeAll();
+    PerspectiveEngine full(s);
+    full.computeAll();
+    SCOPED_TRACE(testing::Message() << "edit " << edit);
+    expectSame(warm, full);
+    if (HasFailure()) return;
+  }
+}
+
 // Object moves on the default scene through occluded and obstructed regions: behind the box, onto
 // the table edge in front of the humans, into an agent's upper-torso sweep (states change), off the
 // table, and back. Every update must equal a fresh full computation.
