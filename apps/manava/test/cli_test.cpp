@@ -95,6 +95,19 @@ TEST(Cli, DemoWritesJsonAndReport) {
   ASSERT_TRUE(fs::exists(out / "report.md"));
   const auto j = nlohmann::json::parse(manava::readTextFile(out / "demo.json"));
   EXPECT_EQ(j["sections"]["scene"]["name"], "table-two-humans-pr2");
+  if (j["sections"].contains("perspective")) {
+    // Least efforts for every object of the default scene, for each of its three agents.
+    ASSERT_EQ(j["sections"]["perspective"]["agents"].size(), 3u);
+    for (const auto& a : j["sections"]["perspective"]["agents"]) EXPECT_EQ(a["objects"].size(), 3u) << a["id"];
+  }
+  if (j["sections"].contains("navigation")) {
+    for (const auto& r : j["sections"]["navigation"]["runs"]) {
+      if (r["planner"] != "social") continue;
+      EXPECT_TRUE(r["success"].get<bool>()) << r["scenario"];
+      EXPECT_EQ(r["collisions"], 0) << r["scenario"];
+      EXPECT_TRUE(fs::exists(out / r["svg"].get<std::string>()));
+    }
+  }
   fs::remove_all(out);
 }
 
