@@ -163,14 +163,8 @@ SearchResult GoalCostField::search(const SearchRequest& req, GridSearch& fallbac
   SearchResult out;
   const Cell s = grid_.cellAt(req.start_M);
   const Cell t = grid_.cellAt(req.goal_M);
-  if (grid_.blocked(s)) {
-    out.status = SearchStatus::kStartBlocked;
-    return out;
-  }
-  if (grid_.blocked(t)) {
-    out.status = SearchStatus::kGoalBlocked;
-    return out;
-  }
+  out.status = endpointStatus(grid_, s, t);
+  if (out.status != SearchStatus::kFound) return out;
   if (onOuterRing(grid_, s) || onOuterRing(grid_, t)) return fallback.search(req);
   refreshMask(req.inflation_m);
   const int ti = grid_.index(t);

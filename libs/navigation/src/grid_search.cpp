@@ -29,18 +29,18 @@ GridSearch::GridSearch(const OccupancyGrid& grid, const Structure& structure) : 
   closed_.assign(grid.size(), 0);
 }
 
+SearchStatus endpointStatus(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
+  if (grid.blocked(start)) return SearchStatus::kStartBlocked;
+  if (grid.blocked(goal)) return SearchStatus::kGoalBlocked;
+  return SearchStatus::kFound;
+}
+
 SearchResult GridSearch::search(const SearchRequest& req) {
   SearchResult out;
   const Cell s = grid_.cellAt(req.start_M);
   const Cell t = grid_.cellAt(req.goal_M);
-  if (grid_.blocked(s)) {
-    out.status = SearchStatus::kStartBlocked;
-    return out;
-  }
-  if (grid_.blocked(t)) {
-    out.status = SearchStatus::kGoalBlocked;
-    return out;
-  }
+  out.status = endpointStatus(grid_, s, t);
+  if (out.status != SearchStatus::kFound) return out;
   if (++generation_ == 0) {  // wrapped: clear the stamps once every 2^32 searches
     std::fill(stamp_.begin(), stamp_.end(), 0);
     generation_ = 1;

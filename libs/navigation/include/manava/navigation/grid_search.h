@@ -15,6 +15,8 @@ namespace manava::navigation {
 /// Outcome of a search; planners report it as data, never as an exception.
 enum class SearchStatus { kFound, kStartBlocked, kGoalBlocked, kNoPath, kTimeout };
 const char* toString(SearchStatus s);
+/// kStartBlocked or kGoalBlocked when an end of a query lies on a blocked cell, kFound otherwise.
+SearchStatus endpointStatus(const OccupancyGrid& grid, const Cell& start, const Cell& goal);
 
 /// One A* query on the grid. Cells closer than `inflation_m` to a blocked cell are not traversable
 /// (the robot is a disc); cells within `start_escape_m` of the start are exempt so a robot that
