@@ -119,20 +119,26 @@ void personEvents(const MetricsContext& c, const std::vector<TrajectorySample>& 
     // side convention; crossing the person's flow is counted apart (spec anchors, passing side).
     const bool encounter = have_prev && h.moving(moving) && ((prev_local.x() > 0) != (q.x() > 0)) &&
                            (R.proximity.social.contains(q) || R.proximity.social.contains(prev_local));
-    const bool crossing = encounter && classifyEncounter(robotHeading(robot[k], moving), h.heading(moving),
-                                                         c.encounter) == EncounterKind::kCrossing;
+    const EncounterKind kind = encounter
+                                   ? classifyEncounter(robotHeading(robot[k], moving), h.heading(moving), c.encounter)
+                                   : EncounterKind::kCrossing;
+    const bool crossing = encounter && kind == EncounterKind::kCrossing;
     if (crossing) ++m.crossings;
     if (encounter && !crossing) {
       ++m.passes;
       lateral.push_back(std::abs(q.y()));
-      // Ideal side: the person's left in right-hand traffic, unless it lacked room (C-rules first).
-      double ideal = R.sideSign();
+      // Ideal side: the person's left in right-hand traffic (head-on, S.2; the robot overtaking,
+      // S.3). When the person overtakes the robot, the overtaker passes on the left of the one
+      // overtaken, so the robot belongs on the person's right. C-rules first: the other side when
+      // the ideal one lacked room.
+      const bool behind = prev_local.x() < 0;  // the robot came from behind (it overtakes)
+      const bool overtaken = !behind && kind == EncounterKind::kOvertaking;
+      double ideal = overtaken ? -R.sideSign() : R.sideSign();
       if (lateralRoom(c.map, h.p_M, h.heading(moving), ideal) - radius < R.d1()) ideal = -ideal;
       const double actual = q.y() >= 0 ? 1.0 : -1.0;
       if (actual == ideal) {
         ++m.correct_side_passes;
       } else {
-        const bool behind = prev_local.x() < 0;  // overtaking: the robot came from behind
         ++m.discomfort.unintuitive;
         m.discomfort.weighted_unintuitive += behind ? (narrow ? W[6] : W[7]) : (narrow ? W[8] : W[9]);
       }

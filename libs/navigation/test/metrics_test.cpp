@@ -136,6 +136,22 @@ TEST(Metrics, OvertakingOnThePersonsRightIsWrongAndCountsAsAPass) {
   EXPECT_DOUBLE_EQ(m.discomfort.weighted_unintuitive, 3.0);
 }
 
+TEST(Metrics, APersonOvertakingTheRobotWantsTheRobotOnTheirRight) {
+  // The person at 1.2 m/s overtakes the robot walking +x at 0.5 m/s. The overtaker passes on the
+  // left of the one overtaken, so a robot keeping right (y = 4, the person's right) is correct; a
+  // robot on the person's left (y = 6) is wrong, in front before the pass, open: W10 = 1.
+  Fixture f;
+  const Metrics ok = f.compute(runWith(line({6, 4}, {0.5, 0}, 14, 0), line({1, 5}, {1.2, 0}, 14, 0)));
+  EXPECT_EQ(ok.passes, 1);
+  EXPECT_EQ(ok.correct_side_passes, 1);
+  EXPECT_DOUBLE_EQ(ok.discomfort.weighted_unintuitive, 0.0);
+  const Metrics bad = f.compute(runWith(line({6, 6}, {0.5, 0}, 14, 0), line({1, 5}, {1.2, 0}, 14, 0)));
+  EXPECT_EQ(bad.passes, 1);
+  EXPECT_EQ(bad.correct_side_passes, 0);
+  EXPECT_EQ(bad.discomfort.unintuitive, 1);
+  EXPECT_DOUBLE_EQ(bad.discomfort.weighted_unintuitive, 1.0);
+}
+
 TEST(Metrics, CrossingAFlowIsNeitherAPassNorAWrongSideEvent) {
   // The person walks +x at 1 m/s from (7.5, 5); the robot walks +y at 1 m/s from (11, 0.5):
   // perpendicular headings (90°). At t = 3.5 s the person reaches x = 11 with the robot 1 m to
