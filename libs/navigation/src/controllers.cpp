@@ -83,6 +83,9 @@ void NavigationController::replan(const WorldView& view, const std::string& reas
 
 void NavigationController::reset(const WorldView& view, const Vec2& goal) {
   planner_ = std::make_unique<SocialPlanner>(view.known_map, view.structure, rules_);
+  crowd_ = std::make_unique<CrowdPlanner>(view.known_map, view.structure, rules_, params_.crowd.planner);
+  in_crowd_ = false;
+  crowd_planned_at_ = -1e9;
   goal_ = goal;
   path_.clear();
   progress_ = 0;
@@ -121,6 +124,7 @@ RobotCommand NavigationController::control(const WorldView& view, std::vector<Si
   events.insert(events.end(), pending_.begin(), pending_.end());
   pending_.clear();
   if (view.map_changed && pathBlocked(view)) replan(view, "obstacle", events, kind_ == PlannerKind::kSocial);
+  if (updateCrowdMode(view, events)) return followCrowdPlan(view);
   if (view.t_s - last_check_ >= params_.check_period_s - 1e-9) {
     last_check_ = view.t_s;
     const bool may_replan = view.t_s - last_replan_ >= params_.min_replan_interval_s - 1e-9;
@@ -170,7 +174,11 @@ RobotCommand NavigationController::follow(const WorldView& view) {
   cmd.v_mps = rules_.robot.nominal_speed_mps * std::max(0.0, std::cos(err)) * std::min(1.0, to_goal / 0.6 + 0.2);
   if (std::abs(err) > 1.0) cmd.v_mps = 0.0;  // turn in place first
   if (waiting_) cmd.v_mps = 0.0;
-  if (kind_ == PlannerKind::kSocial && params_.safety.enabled) return safetyFilter(view, cmd);
+  if (kind_ == PlannerKind::kSocial && params_.safety.enabled) {
+    std::size_t far = look;
+    while (far + 1 < path_.size() && (path_[far] - p).norm() < params_.safety.carrot_m) ++far;
+    return safetyFilter(view, cmd, path_[far]);
+  }
   // Safety layer of the baselines: stop for a body right ahead.
   const Vec2 fwd(std::cos(view.robot.theta_rad), std::sin(view.robot.theta_rad));
   for (std::size_t i = 0; i < view.people.size(); ++i) {
@@ -180,6 +188,52 @@ RobotCommand NavigationController::follow(const WorldView& view) {
     if (gap < params_.safety_stop_margin_m + 0.3 * view.robot.v_mps && d.dot(fwd) > 0.3 * d.norm()) cmd.v_mps = 0.0;
   }
   return cmd;
+}
+
+bool NavigationController::updateCrowdMode(const WorldView& view, std::vector<SimEvent>& events) {
+  const CrowdParams& C = params_.crowd;
+  if (kind_ != PlannerKind::kSocial || !C.enabled) return false;
+  int near = 0;
+  for (std::size_t i = 0; i < view.people.size(); ++i) {
+    if (view.visible[i] && (view.people[i].p_M - view.robot.p_M).norm() <= C.radius_m) ++near;
+  }
+  if (!in_crowd_ && near >= C.min_people) {
+    in_crowd_ = true;
+    crowd_planned_at_ = -1e9;
+    events.push_back({view.t_s, "crowd", "enter", -1, "", static_cast<double>(near)});
+  } else if (in_crowd_ && near < C.exit_people) {
+    in_crowd_ = false;
+    events.push_back({view.t_s, "crowd", "leave", -1, "", static_cast<double>(near)});
+    replan(view, "crowd_left", events, true);
+  }
+  if (in_crowd_ && view.t_s - crowd_planned_at_ >= C.replan_s - 1e-9) {
+    // Distance to go from the social planner's cached goal field (walls included); straight-line
+    // distance when that field is not there (e.g. a goal on the grid's outer ring).
+    const bool field = std::isfinite(planner_->distanceToGoal(goal_));
+    const auto to_go = [&](const Vec2& p) { return field ? planner_->distanceToGoal(p) : (goal_ - p).norm(); };
+    crowd_plan_ = crowd_->plan(view.robot.p_M, view.robot.theta_rad, view.robot.v_mps, visiblePeople(view), to_go,
+                               Deadline::in(params_.plan_deadline_s));
+    crowd_planned_at_ = view.t_s;
+    plan_ms_.push_back(crowd_plan_.plan_ms);
+  }
+  return in_crowd_;
+}
+
+RobotCommand NavigationController::followCrowdPlan(const WorldView& view) {
+  const CrowdPlan& cp = crowd_plan_;
+  if (cp.p_M.size() < 2) return safetyFilter(view, {0.0, 0.0}, goal_);
+  const double step = params_.crowd.planner.step_s;
+  const auto k = std::min(cp.p_M.size() - 2,
+                          static_cast<std::size_t>(std::max(0.0, (view.t_s - crowd_planned_at_) / step)));
+  const Vec2 u = (cp.p_M[k + 1] - cp.p_M[k]) / step;
+  RobotCommand cmd;
+  if (u.norm() > 0.05) {
+    const double err = wrapAngle(std::atan2(u.y(), u.x()) - view.robot.theta_rad);
+    cmd.w_rps = params_.turn_gain * err;
+    cmd.v_mps = std::abs(err) > 1.0 ? 0.0 : u.norm() * std::max(0.0, std::cos(err));
+  }
+  const Vec2 carrot = cp.p_M[std::min(cp.p_M.size() - 1, k + 4)];
+  return params_.safety.enabled ? safetyFilter(view, cmd, carrot) : cmd;
 }
 
 }  // namespace manava::navigation

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "manava/navigation/crowd_planner.h"
 #include "manava/navigation/simulator.h"
 #include "manava/navigation/social_planner.h"
 
@@ -35,6 +36,27 @@ struct SafetyParams {
   double turn_weight = 0.3;        ///< cost per rad/s of turn-rate change vs the tracking command
   double gap_weight = 3.0;         ///< cost per metre that the smallest gap lacks to comfort_gap_m
   double closing_speed_mps = 0.1;  ///< fallback: contacts where the robot closes faster than this rank last
+  // Crowd terms: people do not always react (replayed tracks), so the robot itself keeps out of
+  // their predicted personal space and passes them on the conventional side.
+  bool social = true;                ///< score rollouts by the discomfort they would cause
+  double entry_discount = 0.5;       ///< an entry at the horizon weighs (1 - this) of an immediate one
+  double inside_cost_per_s = 2.0;    ///< cost per second in the personal space of someone already inside it
+  double wrong_side_weight = 1.0;    ///< multiplies the W7..W10 weight of a predicted wrong-side pass
+  double side_step_turn_s = 0.8;     ///< side-step candidates turn this long, then go straight
+  double progress_weight = 1.0;      ///< cost per metre of progress lost against the tracking command
+  double carrot_m = 2.0;             ///< progress is measured towards the path point this far ahead
+};
+
+/// When the social robot hands its people to the CrowdPlanner and back: with `min_people` or
+/// more visible people within `radius_m` the thesis planner's per-person milestones give way to
+/// the space–time search; below `exit_people` the robot replans its social path and follows it.
+struct CrowdParams {
+  bool enabled = true;
+  int min_people = 4;
+  int exit_people = 2;  ///< hysteresis, so the robot does not flip modes at the edge of a crowd
+  double radius_m = 4.0;
+  double replan_s = 0.3;  ///< space–time search period
+  CrowdPlannerParams planner;
 };
 
 /// Timing and tracking settings of the controllers.
@@ -50,6 +72,7 @@ struct ControllerParams {
       0.1;  ///< baselines: stop when a person's body is this close ahead (the social robot uses `safety`)
   double plan_deadline_s = 0.5;
   SafetyParams safety;  ///< local safety layer (social robot)
+  CrowdParams crowd;    ///< crowd mode (social robot)
 };
 
 /// One controller class for the four planners (PlannerKind), so every robot in a comparison
@@ -75,13 +98,20 @@ class NavigationController : public RobotController {
   bool reactiveCollisionPredicted(const WorldView& view) const;
   bool pathBlocked(const WorldView& view) const;
   RobotCommand follow(const WorldView& view);
-  RobotCommand safetyFilter(const WorldView& view, const RobotCommand& desired) const;
+  /// Crowd mode: enters/leaves it (events, a social replan on leaving); true while in it.
+  bool updateCrowdMode(const WorldView& view, std::vector<SimEvent>& events);
+  RobotCommand followCrowdPlan(const WorldView& view);
+  RobotCommand safetyFilter(const WorldView& view, const RobotCommand& desired, const Vec2& carrot_M) const;
 
   PlannerKind kind_;
   RuleSet rules_;
   ControllerParams params_;
   std::uint64_t seed_;
   std::unique_ptr<SocialPlanner> planner_;
+  std::unique_ptr<CrowdPlanner> crowd_;
+  bool in_crowd_ = false;
+  CrowdPlan crowd_plan_;
+  double crowd_planned_at_ = -1e9;
   Vec2 goal_ = Vec2::Zero();
   std::vector<Vec2> path_;
   std::size_t progress_ = 0;

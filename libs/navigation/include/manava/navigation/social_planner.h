@@ -124,6 +124,9 @@ class SocialPlanner {
   /// The cached goal-rooted cost field that answers the plan's searches towards the goal
   /// (built once per goal and structure revision; see GoalCostField).
   const CostFieldStats& costFieldStats() const { return field_.stats(); }
+  /// Static distance (metres) from p_M to the goal of the last plan(), read off the cached cost
+  /// field; +inf where unreachable at the robot's radius, or before any plan built the field.
+  double distanceToGoal(const Vec2& p_M) const { return field_.costToGoal(grid_.cellAt(p_M)); }
   /// Drops every cache (cost field, traversability): the next plan is a cold one.
   void invalidateCaches() { field_.invalidate(); }
 

@@ -1,0 +1,109 @@
+// Receding-horizon space–time search for the social robot inside a crowd. The thesis planner
+// (Algorithms .1–.3) adds one milestone per conflicting person, which is the right tool for a
+// few people but flips between detours when a dozen walkers surround the robot and none of them
+// reacts. Here the robot searches (x, y, t) a few seconds ahead against every person's linear
+// prediction, so waiting for a gap, stepping aside for a walker and going around a cluster are
+// all just paths; the cost is time plus the discomfort each step would cause (spec §10.3 I–III).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "manava/core/deadline.h"
+#include "manava/navigation/people.h"
+#include "manava/navigation/rules.h"
+#include "manava/navigation/structure.h"
+
+namespace manava::navigation {
+
+/// Settings of the space–time search. Costs are in seconds of travel time.
+struct CrowdPlannerParams {
+  double step_s = 0.5;                       ///< time per search step (one layer)
+  double horizon_s = 6.0;                    ///< search depth
+  std::vector<double> speeds_mps{0.35, 0.7, 1.0};  ///< move speeds per step (plus waiting)
+  int headings = 16;                         ///< move directions per step
+  double max_turn_rad = 1.6;                 ///< largest heading change of one step while moving
+  double cell_m = 0.2;                       ///< duplicate detection: one node per cell and layer
+  double window_m = 8.0;                     ///< half-size of the searched square around the robot
+  double people_range_m = 10.0;              ///< people farther than this are ignored
+  double personal_cost_per_s = 3.0;          ///< robot inside a person's personal space, at their side
+  double personal_front_cost_per_s = 4.5;    ///< … in front of them (the thesis weighs front higher)
+  double intimate_cost_per_s = 12.0;         ///< robot inside their intimate space
+  double wrong_side_cost = 2.0;              ///< a head-on pass or overtaking on the wrong side (III)
+  double turn_cost_per_rad = 0.15;
+  double uncertainty_discount = 0.5;         ///< people costs at the horizon weigh (1 - this)
+  double prediction_growth_mps = 0.3;        ///< regions grow by this per second of prediction (walkers turn)
+  double contact_gap_m = 0.1;                ///< body gap below which a step is a collision
+  double heuristic_weight = 1.0;  ///< > 1: weighted A*, fewer expansions, paths within this factor
+  int max_expansions = 6000;
+};
+
+/// A space–time path: positions at t = 0, step_s, 2 step_s, … (the first is the start).
+struct CrowdPlan {
+  bool ok = false;
+  std::vector<Vec2> p_M;
+  std::vector<double> t_s;
+  double cost = 0.0;
+  int expansions = 0;
+  double plan_ms = 0.0;
+  /// Velocity of the first step (zero when it waits).
+  Vec2 firstVelocity() const;
+};
+
+/// The search. Borrows grid and structure; not thread-safe (its scratch is reused, so a call
+/// allocates nothing once warm). Deterministic: equal inputs give equal plans.
+class CrowdPlanner {
+ public:
+  CrowdPlanner(const OccupancyGrid& grid, const Structure& structure, const RuleSet& rules,
+               CrowdPlannerParams params = {});
+
+  /// Lower bound of the remaining travel distance (metres) from a point; +inf where unreachable.
+  using DistanceToGo = std::function<double(const Vec2&)>;
+
+  /// Best space–time path from the robot (position, heading, speed) to the horizon or the goal.
+  /// `people` as tracked now. On an expired deadline the best node found so far is returned.
+  CrowdPlan plan(const Vec2& start_M, double heading_rad, double speed_mps, const std::vector<PersonState>& people,
+                 const DistanceToGo& to_go, const Deadline& deadline);
+
+  const CrowdPlannerParams& params() const { return params_; }
+
+ private:
+  struct Node {
+    Vec2 p;
+    double g;
+    double f;
+    double heading;
+    float speed;
+    int layer;
+    int parent;
+  };
+  struct Person {
+    Vec2 p, v;
+    double radius, cos_h, sin_h;
+    bool moving;
+    double heading;
+  };
+  /// People cost of moving from a to b during the step after `layer`; < 0 means a collision.
+  double stepCost(const Vec2& a, const Vec2& b, int layer, double heading) const;
+  int slot(const Vec2& p, int layer) const;
+
+  const OccupancyGrid& grid_;
+  const Structure& structure_;
+  RuleSet rules_;
+  CrowdPlannerParams params_;
+  // Scratch, reused between calls.
+  std::vector<Person> people_;
+  std::vector<Vec2> predicted_;  ///< [sub-step][person] linear predictions
+  std::vector<std::size_t> near_;  ///< people that matter to the node being expanded
+  double reach_m_ = 0.0;         ///< farthest any region of a person reaches (plus the robot radius)
+  std::vector<Node> nodes_;
+  std::vector<int> open_;
+  std::vector<double> best_g_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t generation_ = 0;
+  Vec2 origin_ = Vec2::Zero();
+  int side_cells_ = 0;
+};
+
+}  // namespace manava::navigation

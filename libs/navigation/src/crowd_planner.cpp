@@ -1,0 +1,218 @@
+// Space–time A* of the crowd planner (see crowd_planner.h). Nodes are (position, layer); a layer
+// is one step of step_s. g is travel time plus people costs; h is the distance to go at the top
+// speed (a lower bound of the remaining time), so the heuristic is consistent and the first node
+// popped at the horizon is the cheapest there.
+#include "manava/navigation/crowd_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "manava/core/deadline.h"
+#include "manava/navigation/metrics.h"
+
+namespace manava::navigation {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kGoalReachedM = 0.3;
+constexpr int kSubsteps = 4;  ///< samples per step: 0.125 s, so walkers cannot tunnel through the robot
+}  // namespace
+
+Vec2 CrowdPlan::firstVelocity() const {
+  if (p_M.size() < 2) return Vec2::Zero();
+  return (p_M[1] - p_M[0]) / std::max(1e-9, t_s[1] - t_s[0]);
+}
+
+CrowdPlanner::CrowdPlanner(const OccupancyGrid& grid, const Structure& structure, const RuleSet& rules,
+                           CrowdPlannerParams params)
+    : grid_(grid), structure_(structure), rules_(rules), params_(std::move(params)) {}
+
+int CrowdPlanner::slot(const Vec2& p, int layer) const {
+  const Vec2 d = (p - origin_) / params_.cell_m;
+  const int x = static_cast<int>(std::floor(d.x())), y = static_cast<int>(std::floor(d.y()));
+  if (x < 0 || y < 0 || x >= side_cells_ || y >= side_cells_) return -1;
+  return (layer * side_cells_ + y) * side_cells_ + x;
+}
+
+double CrowdPlanner::stepCost(const Vec2& a, const Vec2& b, int layer, double heading) const {
+  const CrowdPlannerParams& P = params_;
+  const ProximityParams& prox = rules_.proximity;
+  const double rr = rules_.robot.radius_m;
+  const double front_cos = std::cos(deg2rad(45.0));
+  const double dt = P.step_s / kSubsteps;
+  const std::size_t n = people_.size();
+  double cost = 0.0;
+  for (const std::size_t j : near_) {
+    const Person& h = people_[j];
+    // Quick reject: no region of this person reaches the step's segment (positions at both ends
+    // of the step bound the motion of both).
+    const Vec2& h0 = predicted_[static_cast<std::size_t>(layer * kSubsteps) * n + j];
+    const Vec2& h1 = predicted_[static_cast<std::size_t>((layer + 1) * kSubsteps) * n + j];
+    const double reach = reach_m_ + 0.5 * ((b - a).norm() + (h1 - h0).norm());
+    if ((0.5 * (a + b) - 0.5 * (h0 + h1)).squaredNorm() > reach * reach) continue;
+    Vec2 q_prev = Vec2::Zero();
+    for (int s = 0; s <= kSubsteps; ++s) {
+      const double t = (layer * kSubsteps + s) * dt;
+      const Vec2 x = a + (static_cast<double>(s) / kSubsteps) * (b - a);
+      const Vec2 d = x - predicted_[static_cast<std::size_t>(layer * kSubsteps + s) * n + j];
+      const Vec2 q(h.cos_h * d.x() + h.sin_h * d.y(), -h.sin_h * d.x() + h.cos_h * d.y());
+      if (s > 0) {
+        if (d.norm() - h.radius - rr < P.contact_gap_m) return -1.0;
+        const double trust = 1.0 - P.uncertainty_discount * std::min(1.0, t / P.horizon_s);
+        const double grow = P.prediction_growth_mps * t;
+        if (prox.intimate.contains(q)) {
+          cost += trust * dt * P.intimate_cost_per_s;
+        } else if (prox.personal.grown(grow, grow, grow, grow).contains(q)) {
+          const bool front = q.x() > 0 && q.x() >= front_cos * q.norm();
+          cost += trust * dt * (front ? P.personal_front_cost_per_s : P.personal_cost_per_s);
+        }
+        // III: the longitudinal coordinate changes sign near a walker (the metrics' pass rule).
+        if (h.moving && (q_prev.x() > 0) != (q.x() > 0) && (prox.social.contains(q) || prox.social.contains(q_prev))) {
+          const EncounterKind kind = classifyEncounter(heading, h.heading);
+          if (kind != EncounterKind::kCrossing) {
+            const bool overtaken = q_prev.x() >= 0 && kind == EncounterKind::kOvertaking;
+            const double ideal = overtaken ? -rules_.sideSign() : rules_.sideSign();
+            if ((q.y() >= 0 ? 1.0 : -1.0) != ideal) cost += trust * P.wrong_side_cost;
+          }
+        }
+      }
+      q_prev = q;
+    }
+  }
+  return cost;
+}
+
+CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double speed_mps,
+                             const std::vector<PersonState>& people, const DistanceToGo& to_go,
+                             const Deadline& deadline) {
+  const Stopwatch watch;
+  const CrowdPlannerParams& P = params_;
+  const double moving = rules_.groups.moving_speed_mps;
+  people_.clear();
+  for (const PersonState& h : people) {
+    if ((h.p_M - start_M).norm() > P.people_range_m) continue;
+    const double hd = h.heading(moving);
+    people_.push_back({h.p_M, h.v_M, h.radius_m, std::cos(hd), std::sin(hd), h.moving(moving), hd});
+  }
+  const int layers = std::max(1, static_cast<int>(std::lround(P.horizon_s / P.step_s)));
+  // Every person's predicted position at every sub-step, and how far any of their regions reach.
+  const std::size_t np = people_.size();
+  predicted_.resize(static_cast<std::size_t>(layers * kSubsteps + 1) * np);
+  for (int k = 0; k <= layers * kSubsteps; ++k) {
+    for (std::size_t j = 0; j < np; ++j) {
+      predicted_[static_cast<std::size_t>(k) * np + j] = people_[j].p + (k * P.step_s / kSubsteps) * people_[j].v;
+    }
+  }
+  const RegionShape& so = rules_.proximity.social;
+  const double grown_personal = std::max({rules_.proximity.personal.front_m, rules_.proximity.personal.back_m,
+                                          rules_.proximity.personal.left_m, rules_.proximity.personal.right_m}) +
+                                P.prediction_growth_mps * P.horizon_s;
+  reach_m_ = std::max({so.front_m, so.back_m, so.left_m, so.right_m, grown_personal}) + rules_.robot.radius_m;
+  side_cells_ = static_cast<int>(std::ceil(2.0 * P.window_m / P.cell_m));
+  origin_ = start_M - Vec2::Constant(P.window_m);
+  const std::size_t slots = static_cast<std::size_t>(side_cells_) * side_cells_ * (layers + 1);
+  if (best_g_.size() != slots) {
+    best_g_.assign(slots, kInf);
+    stamp_.assign(slots, 0);
+    generation_ = 0;
+  }
+  if (++generation_ == 0) {  // wrapped: every stamp is stale again
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    generation_ = 1;
+  }
+  const double v_top = std::max(rules_.robot.max_speed_mps, *std::max_element(P.speeds_mps.begin(), P.speeds_mps.end()));
+  const double clearance = rules_.robot.radius_m + 0.05;
+  const double max_step_m = v_top * P.step_s;
+  auto heuristic = [&](const Vec2& p) { return P.heuristic_weight * to_go(p) / v_top; };
+  nodes_.clear();
+  open_.clear();
+  const auto worse = [this](int a, int b) {
+    const Node& x = nodes_[static_cast<std::size_t>(a)];
+    const Node& y = nodes_[static_cast<std::size_t>(b)];
+    return x.f != y.f ? x.f > y.f : (x.layer != y.layer ? x.layer < y.layer : a > b);
+  };
+  double h0 = heuristic(start_M);
+  if (!std::isfinite(h0)) h0 = 0.0;
+  nodes_.push_back({start_M, 0.0, h0, heading_rad, static_cast<float>(speed_mps), 0, -1});
+  open_.push_back(0);
+  int result = -1, best = 0, expansions = 0;
+  while (!open_.empty()) {
+    std::pop_heap(open_.begin(), open_.end(), worse);
+    const int i = open_.back();
+    open_.pop_back();
+    const Node n = nodes_[static_cast<std::size_t>(i)];
+    if (n.layer > 0 && best_g_[static_cast<std::size_t>(slot(n.p, n.layer))] < n.g) continue;  // stale
+    const Node& b = nodes_[static_cast<std::size_t>(best)];
+    if (n.layer > b.layer || (n.layer == b.layer && n.f < b.f)) best = i;
+    if (n.layer == layers || to_go(n.p) < kGoalReachedM) {
+      result = i;
+      break;
+    }
+    if (++expansions > P.max_expansions || deadline.expired()) break;
+    auto push = [&](const Vec2& p, double heading, double speed, double extra) {
+      const int s = slot(p, n.layer + 1);
+      if (s < 0) return;
+      const double g = n.g + P.step_s + extra;
+      const auto si = static_cast<std::size_t>(s);
+      if (stamp_[si] == generation_ && best_g_[si] <= g) return;
+      const double h = heuristic(p);
+      if (!std::isfinite(h)) return;
+      stamp_[si] = generation_;
+      best_g_[si] = g;
+      nodes_.push_back({p, g, g + h, heading, static_cast<float>(speed), n.layer + 1, i});
+      open_.push_back(static_cast<int>(nodes_.size()) - 1);
+      std::push_heap(open_.begin(), open_.end(), worse);
+    };
+    // People who can matter to any step out of this node (their regions reach its children).
+    near_.clear();
+    {
+      const double reach = reach_m_ + max_step_m;
+      for (std::size_t j = 0; j < np; ++j) {
+        const Vec2& h0 = predicted_[static_cast<std::size_t>(n.layer * kSubsteps) * np + j];
+        const Vec2& h1 = predicted_[static_cast<std::size_t>((n.layer + 1) * kSubsteps) * np + j];
+        const double r = reach + 0.5 * (h1 - h0).norm();
+        if ((n.p - 0.5 * (h0 + h1)).squaredNorm() <= r * r) near_.push_back(j);
+      }
+    }
+    // A child whose slot already holds a cheaper node than this one's lower bound needs no cost.
+    const auto dominated = [&](const Vec2& p) {
+      const int s = slot(p, n.layer + 1);
+      return s < 0 || (stamp_[static_cast<std::size_t>(s)] == generation_ &&
+                       best_g_[static_cast<std::size_t>(s)] <= n.g + P.step_s);
+    };
+    // Wait in place.
+    const double wait = dominated(n.p) ? -1.0 : stepCost(n.p, n.p, n.layer, n.heading);
+    if (wait >= 0.0) push(n.p, n.heading, 0.0, wait);
+    for (int k = 0; k < P.headings; ++k) {
+      const double dir = wrapAngle(2.0 * kPi * k / P.headings);
+      const double turn = std::abs(wrapAngle(dir - n.heading));
+      if (n.speed > 0.1 && turn > P.max_turn_rad) continue;  // a moving unicycle cannot reverse in one step
+      const Vec2 u(std::cos(dir), std::sin(dir));
+      for (double v : P.speeds_mps) {
+        const Vec2 p = n.p + v * P.step_s * u;
+        if (dominated(p) || structure_.clearance(grid_, p) < clearance ||
+            structure_.clearance(grid_, 0.5 * (n.p + p)) < clearance)
+          continue;
+        const double c = stepCost(n.p, p, n.layer, dir);
+        if (c < 0.0) continue;
+        push(p, dir, v, c + P.turn_cost_per_rad * turn);
+      }
+    }
+  }
+  CrowdPlan out;
+  const int end = result >= 0 ? result : best;
+  out.ok = end > 0;
+  out.expansions = expansions;
+  for (int i = end; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) {
+    out.p_M.push_back(nodes_[static_cast<std::size_t>(i)].p);
+    out.t_s.push_back(nodes_[static_cast<std::size_t>(i)].layer * P.step_s);
+  }
+  std::reverse(out.p_M.begin(), out.p_M.end());
+  std::reverse(out.t_s.begin(), out.t_s.end());
+  out.cost = nodes_[static_cast<std::size_t>(end)].g;
+  out.plan_ms = watch.elapsedMs();
+  return out;
+}
+
+}  // namespace manava::navigation
