@@ -38,6 +38,7 @@ MANAVA_BENCH_TARGET("navigation", "planners x scenarios x social metrics (script
                             totals[toString(k)][set + "_collisions"] += m.collisions;
                             totals[toString(k)][set + "_collisions_robot_caused"] += m.collisions_robot_caused;
                             totals[toString(k)][set + "_collisions_person_caused"] += m.collisions_person_caused;
+                            totals[toString(k)][set + "_collisions_at_appearance"] += m.collisions_at_appearance;
                             totals[toString(k)][set + "_discomfort_I"] += m.discomfort.weighted_physical;
                             totals[toString(k)][set + "_discomfort_II"] += m.discomfort.weighted_unexpected;
                             totals[toString(k)][set + "_discomfort_III"] += m.discomfort.weighted_unintuitive;

@@ -196,7 +196,8 @@ CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double spe
           continue;
         const double c = stepCost(n.p, p, n.layer, dir);
         if (c < 0.0) continue;
-        push(p, dir, v, c + P.turn_cost_per_rad * turn);
+        const double retreat = std::max(0.0, to_go(p) - to_go(n.p));
+        push(p, dir, v, c + P.turn_cost_per_rad * turn + P.retreat_cost_per_m * retreat);
       }
     }
   }

@@ -94,6 +94,9 @@ void personEvents(const MetricsContext& c, const std::vector<TrajectorySample>& 
     const PersonState h = personAt(person[k], radius);
     const Vec2 q = h.toLocal(robot[k].p_M, moving);
     const Zone z = R.proximity.zoneOf(q);
+    // A person who appears (a track starts, or the run starts) with the robot already in their
+    // space was not entered by the robot: the first sample only sets the zone.
+    if (!have_prev) prev_zone = z;
     if (z == Zone::kIntimate) m.intimate_time_s += dt;
     if (z == Zone::kPersonal) m.personal_time_s += dt;
     if (z == Zone::kSocial) m.social_time_s += dt;
@@ -155,12 +158,27 @@ int countCollisions(const MetricsContext& c, const SimResult& run, const std::ve
   const double rr = c.rules.robot.radius_m;
   int count = 0;
   bool in_contact = false;
+  // A replayed track that starts on top of the robot or just in front of it (people appear at
+  // the edge of the recorded area) gives a contact nobody could avoid: a contact that begins
+  // within kAppearanceGraceS of the person's appearance is, until it ends, counted apart.
+  const auto grace = static_cast<std::size_t>(std::lround(Metrics::kAppearanceGraceS / c.resample_dt_s));
+  std::vector<std::uint8_t> appeared(people.size(), 0);
+  std::vector<std::size_t> since(people.size(), 0);  // first sample of the current active stretch
   for (std::size_t k = 0; k < robot.size(); ++k) {
     bool contact = false;
     bool robot_closing = false;
     for (std::size_t i = 0; i < people.size(); ++i) {
-      if (k < people[i].size() && people[i][k].active &&
-          (people[i][k].p_M - robot[k].p_M).norm() < rr + run.person_radii[i]) {
+      const bool active = k < people[i].size() && people[i][k].active;
+      if (active && (k == 0 || !people[i][k - 1].active)) since[i] = k;
+      const bool touching = active && (people[i][k].p_M - robot[k].p_M).norm() < rr + run.person_radii[i];
+      const bool was_touching = k > 0 && k - 1 < people[i].size() && people[i][k - 1].active &&
+                                (people[i][k - 1].p_M - robot[k - 1].p_M).norm() < rr + run.person_radii[i];
+      if (touching && !was_touching && k - since[i] <= grace) {
+        appeared[i] = 1;
+        ++m.collisions_at_appearance;
+      }
+      if (!touching) appeared[i] = 0;
+      if (touching && !appeared[i]) {
         contact = true;
         const Vec2 d = people[i][k].p_M - robot[k].p_M;
         if (d.norm() > 1e-9 && robot[k].v_M.dot(d.normalized()) > Metrics::kRobotClosingMps) robot_closing = true;
@@ -320,6 +338,7 @@ std::vector<std::pair<std::string, double>> metricFields(const Metrics& m) {
           {"discomfort_unintuitive", m.discomfort.weighted_unintuitive},
           {"weighted_discomfort", m.weighted_discomfort},
           {"collisions_robot_caused", m.collisions_robot_caused},
-          {"collisions_person_caused", m.collisions_person_caused}};
+          {"collisions_person_caused", m.collisions_person_caused},
+          {"collisions_at_appearance", m.collisions_at_appearance}};
 }
 }  // namespace manava::navigation

@@ -228,6 +228,29 @@ TEST(Metrics, CollisionsAreAttributedToWhoClosedTheGap) {
   EXPECT_EQ(walk.collisions_robot_caused, 0);
 }
 
+TEST(Metrics, APersonAppearingOnTopOfTheRobotIsNeitherACollisionNorAnEntry) {
+  // A replayed track starts at t = 3 s right where the robot stands (the edge of the recorded
+  // area) and walks off: counted apart, not as a collision, and the robot never entered their
+  // space. A second person appears 3 m away and then walks into the robot: a real collision.
+  Fixture f;
+  SimResult r = runWith(line({10, 5}, {0, 0}, 10, 0), line({10.2, 5}, {1, 0}, 10, 0));
+  for (std::size_t k = 0; k < 30; ++k) r.people[0][k].active = false;
+  for (std::size_t k = 30; k < r.people[0].size(); ++k) r.people[0][k].p_M = Vec2(10.2 + 0.1 * (k - 30.0), 5.0);
+  const Metrics m = f.compute(r);
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_EQ(m.collisions_at_appearance, 1);
+  EXPECT_EQ(m.discomfort.physical, 0);
+  r.person_ids.push_back(2);
+  r.person_radii.push_back(0.25);
+  r.people.push_back(line({10, 8}, {0, -1}, 10, -kPi / 2));
+  for (std::size_t k = 0; k < 10; ++k) r.people[1][k].active = false;
+  const Metrics both = f.compute(r);
+  EXPECT_EQ(both.collisions, 1);
+  EXPECT_EQ(both.collisions_person_caused, 1);
+  EXPECT_EQ(both.collisions_at_appearance, 1);
+  EXPECT_GE(both.discomfort.physical, 1);
+}
+
 TEST(Metrics, PathRatioAndPlanTimes) {
   Fixture f;
   SimResult r = runWith(line({1, 1}, {1, 0}, 10, 0), line({15, 9}, {0, 0}, 10, 0));

@@ -56,6 +56,11 @@ struct Metrics {
   /// walking into a stopped / retreating robot. collisions = robot_caused + person_caused.
   int collisions_robot_caused = 0;
   int collisions_person_caused = 0;
+  /// Contacts that began within kAppearanceGraceS of a replayed person's appearance (their track
+  /// starts on top of or just in front of the robot, at the edge of the recorded area); not in
+  /// `collisions`: no robot can react to someone who comes into existence that close.
+  int collisions_at_appearance = 0;
+  static constexpr double kAppearanceGraceS = 1.0;
   static constexpr double kRobotClosingMps = 0.1;
 };
 
