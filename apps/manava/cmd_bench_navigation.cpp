@@ -11,14 +11,21 @@ MANAVA_BENCH_TARGET("navigation", "planners x scenarios x social metrics (script
                     [](CLI::App& sub) -> manava::cli::Runner {
                       auto json = std::make_shared<bool>(false);
                       auto pairs = std::make_shared<int>(2);
+                      auto extended = std::make_shared<bool>(false);
                       sub.add_flag("--json", *json, "print JSON runs[] with planner, scenario, metrics");
                       sub.add_option("--pairs", *pairs, "robot start/goal pairs per replay map");
-                      return [json, pairs] {
+                      sub.add_flag("--extended", *extended,
+                                   "also run the 60 extended UCY replays (set replay_extended; a few minutes)");
+                      return [json, pairs, extended] {
                         using namespace manava::navigation;
                         const RuleSet rules = defaultRuleSet();
                         std::vector<Scenario> suite = scriptedScenarios();
                         for (Scenario& s : replayScenarios(manava::sharedDataDir(), *pairs))
                           suite.push_back(std::move(s));
+                        if (*extended) {
+                          for (Scenario& s : extendedReplayScenarios(manava::sharedDataDir()))
+                            suite.push_back(std::move(s));
+                        }
                         const PlannerKind kinds[] = {PlannerKind::kSocial, PlannerKind::kReactive,
                                                      PlannerKind::kShortest, PlannerKind::kVoronoi};
                         nlohmann::json j;
@@ -29,8 +36,10 @@ MANAVA_BENCH_TARGET("navigation", "planners x scenarios x social metrics (script
                                       "ok", "coll", "len_m", "ratio", "pers_s", "passOK", "pass", "disc", "plan_ms",
                                       "repl");
                         for (const Scenario& s : suite) {
-                          const std::string set =
-                              s.name.rfind("ucy_", 0) == 0 || s.name.rfind("laas_", 0) == 0 ? "replay" : "scripted";
+                          const std::string set = s.name.rfind("ucyx_", 0) == 0 ? "replay_extended"
+                                                  : s.name.rfind("ucy_", 0) == 0 || s.name.rfind("laas_", 0) == 0
+                                                      ? "replay"
+                                                      : "scripted";
                           for (PlannerKind k : kinds) {
                             const ScenarioRun r = runScenario(s, k, rules, 1);
                             const Metrics& m = r.metrics;
@@ -66,7 +75,7 @@ MANAVA_BENCH_TARGET("navigation", "planners x scenarios x social metrics (script
                             for (const auto& [set, v] : sets) std::printf("  %s=%.1f", set.c_str(), v);
                             std::printf("\n");
                           }
-                          for (const char* set : {"scripted", "replay"}) {
+                          for (const char* set : {"scripted", "replay", "replay_extended"}) {
                             const double prr = totals["reactive"][set];
                             if (prr > 0)
                               std::printf("%s: social discomfort %.1f vs reactive %.1f: %.0f %% lower\n", set,

@@ -54,7 +54,59 @@ Vec2 nearestFree(const OccupancyGrid& g, const Structure& st, const Vec2& want, 
   return want;
 }
 
+/// The 30 m × 20 m walled open space the UCY windows are replayed on.
+OccupancyGrid openSpace() {
+  OccupancyGrid g(600, 400, 0.05);
+  g.fillRect({0, 0}, {30, 0.05}, CellState::kOccupied);
+  g.fillRect({0, 19.95}, {30, 20}, CellState::kOccupied);
+  g.fillRect({0, 0}, {0.05, 20}, CellState::kOccupied);
+  g.fillRect({29.95, 0}, {30, 20}, CellState::kOccupied);
+  return g;
+}
+
+Scenario openSpaceRun(const std::string& name, const std::string& description, const OccupancyGrid& g,
+                      const std::vector<Track>& tracks, const Vec2& start, const Vec2& goal) {
+  Scenario s;
+  s.name = name;
+  s.description = description;
+  s.map = g;
+  s.map.name = s.name;
+  s.start.p_M = start;
+  s.goal_M = goal;
+  const Vec2 d = s.goal_M - s.start.p_M;
+  s.start.theta_rad = std::atan2(d.y(), d.x());
+  s.max_time_s = 60.0;
+  addTracks(s, tracks, nullptr);
+  return s;
+}
+
 }  // namespace
+
+std::vector<Scenario> extendedReplayScenarios(const std::filesystem::path& data) {
+  std::vector<Scenario> out;
+  if (data.empty()) return out;
+  const auto ped = data / "pedestrians";
+  std::error_code ec;
+  if (!std::filesystem::exists(ped / "zara01.csv", ec)) return out;
+  const std::vector<std::pair<std::string, std::vector<double>>> windows{
+      {"zara01", {60, 120, 180, 240, 300}}, {"zara02", {100, 150, 210, 300, 360}}, {"students03", {30, 90, 120, 150, 180}}};
+  // Across the flow (vertical), both diagonals, and along the long side.
+  const std::vector<std::pair<Vec2, Vec2>> sg{
+      {{15.0, 1.5}, {15.0, 18.5}}, {{2.0, 3.0}, {28.0, 17.0}}, {{2.0, 17.0}, {28.0, 3.0}}, {{1.5, 10.0}, {28.5, 10.0}}};
+  const OccupancyGrid g = openSpace();
+  for (const auto& [name, starts] : windows) {
+    for (double t0 : starts) {
+      const auto tracks = windowed(ped / (name + ".csv"), t0, {15.0, 10.0}, 0.0);
+      for (std::size_t k = 0; k < sg.size(); ++k) {
+        out.push_back(openSpaceRun("ucyx_" + name + "_" + std::to_string(static_cast<int>(t0)) + "_" + std::to_string(k),
+                                   "UCY " + name + " window at " + std::to_string(static_cast<int>(t0)) +
+                                       " s replayed on open space",
+                                   g, tracks, sg[k].first, sg[k].second));
+      }
+    }
+  }
+  return out;
+}
 
 std::vector<Scenario> replayScenarios(const std::filesystem::path& data, int pairs) {
   std::vector<Scenario> out;
@@ -64,27 +116,14 @@ std::vector<Scenario> replayScenarios(const std::filesystem::path& data, int pai
   if (!std::filesystem::exists(ped / "zara01.csv", ec)) return out;
   // Open space: 30 m × 20 m, three UCY windows, robot crossing the flow.
   const std::vector<std::pair<std::string, double>> files{{"zara01", 20.0}, {"zara02", 60.0}, {"students03", 20.0}};
+  const OccupancyGrid g = openSpace();
   for (const auto& [name, t0] : files) {
-    OccupancyGrid g(600, 400, 0.05);
-    g.fillRect({0, 0}, {30, 0.05}, CellState::kOccupied);
-    g.fillRect({0, 19.95}, {30, 20}, CellState::kOccupied);
-    g.fillRect({0, 0}, {0.05, 20}, CellState::kOccupied);
-    g.fillRect({29.95, 0}, {30, 20}, CellState::kOccupied);
     const auto tracks = windowed(ped / (name + ".csv"), t0, {15.0, 10.0}, 0.0);
     const std::vector<std::pair<Vec2, Vec2>> sg{{{15.0, 1.5}, {15.0, 18.5}}, {{2.0, 3.0}, {28.0, 17.0}}};
     for (int k = 0; k < std::min<int>(pairs, static_cast<int>(sg.size())); ++k) {
-      Scenario s;
-      s.name = "ucy_" + name + "_open_" + std::to_string(k);
-      s.description = "UCY " + name + " tracks replayed on open space";
-      s.map = g;
-      s.map.name = s.name;
-      s.start.p_M = sg[static_cast<std::size_t>(k)].first;
-      s.goal_M = sg[static_cast<std::size_t>(k)].second;
-      const Vec2 d = s.goal_M - s.start.p_M;
-      s.start.theta_rad = std::atan2(d.y(), d.x());
-      s.max_time_s = 60.0;
-      addTracks(s, tracks, nullptr);
-      out.push_back(std::move(s));
+      out.push_back(openSpaceRun("ucy_" + name + "_open_" + std::to_string(k),
+                                 "UCY " + name + " tracks replayed on open space", g, tracks,
+                                 sg[static_cast<std::size_t>(k)].first, sg[static_cast<std::size_t>(k)].second));
     }
   }
   // LAAS map: zara01 centred on the widest open area, walkers crossing walls dropped.

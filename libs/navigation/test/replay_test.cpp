@@ -1,5 +1,6 @@
 // Real-data replays (UCY tracks on open space and on the LAAS map, shared data): the social robot
-// never drives into anyone and beats the purely reactive robot on the thesis's weighted score.
+// touches no one and scores at least 85 % lower than the purely reactive robot on the thesis's
+// weighted discomfort (the bar).
 #include <gtest/gtest.h>
 
 #include "manava/core/file_io.h"
@@ -14,29 +15,28 @@ std::vector<Scenario> replays() {
   return replayScenarios(dir, 2);
 }
 
-TEST(Replay, SocialRobotCausesNoCollisionAndBeatsTheReactiveRobot) {
+TEST(Replay, SocialRobotHasNoCollisionAndCutsTheThesisScoreBy85Percent) {
   const std::vector<Scenario> suite = replays();
   if (suite.empty())
     GTEST_SKIP() << "shared data (MANAVA_SHARED or ../shared/data) with pedestrians/ and maps/laas/ is absent";
   const RuleSet rules = defaultRuleSet();
   double social = 0.0, reactive = 0.0;
-  int person_caused = 0, reasoned = 0;
+  int reasoned = 0, crowd = 0;
   for (const Scenario& s : suite) {
     const ScenarioRun r = runScenario(s, PlannerKind::kSocial, rules, 1);
-    EXPECT_EQ(r.metrics.collisions_robot_caused, 0) << s.name;
-    person_caused += r.metrics.collisions_person_caused;
+    EXPECT_EQ(r.metrics.collisions, 0) << s.name;
     if (s.name.find("students03") == std::string::npos) EXPECT_TRUE(r.metrics.success) << s.name;
-    for (const SimEvent& e : r.sim.events) reasoned += e.type == "side_chosen" && e.person >= 0;
+    for (const SimEvent& e : r.sim.events) {
+      reasoned += e.type == "side_chosen" && e.person >= 0;
+      crowd += e.type == "crowd" && e.reason == "enter";
+    }
     social += r.metrics.weighted_discomfort;
     reactive += runScenario(s, PlannerKind::kReactive, rules, 1).metrics.weighted_discomfort;
   }
-  // Replayed people do not react: one walking into the stopped or retreating robot is counted
-  // apart; more than two such contacts over the suite would be a regression (today: 1).
-  EXPECT_LE(person_caused, 2);
   EXPECT_GT(reasoned, 0) << "the planner never chose a side for a replayed person";
-  // A regression guard, not the bar (>= 85 % lower is not met on the replays, see
-  // bench/RESULTS.md): the students03 crowd makes the score swing with small changes.
-  EXPECT_LT(social, reactive) << "social " << social << " vs reactive " << reactive;
+  EXPECT_GT(crowd, 0) << "the dense replays never switched to the crowd planner";
+  // The bar (thesis: 170 -> 26, -84.7 %).
+  EXPECT_LE(social, 0.15 * reactive) << "social " << social << " vs reactive " << reactive;
 }
 
 TEST(Replay, TracksArePlacedOffTheWallsOfTheLaasMap) {

@@ -68,5 +68,37 @@ TEST(Safety, WalkerHeadingAtTheRobotWhileItTurnsIsAvoided) {
   EXPECT_TRUE(on.metrics.success);
 }
 
+TEST(Crowd, APlatoonAndACrossingFlowArePassedWithoutContact) {
+  // Nine walkers in three rows of three (1.1 m apart) come head-on at 1.2 m/s while three more
+  // cross the robot's line at 1 m/s; none reacts. Four or more people within 4 m switch the
+  // social robot to the space-time crowd planner.
+  Scenario s = openArea();
+  s.start.p_M = {2.0, 5.0};
+  s.goal_M = {18.0, 5.0};
+  int id = 1;
+  for (double x : {11.0, 12.4, 13.8}) {
+    for (double y : {3.9, 5.0, 6.1}) s.people.push_back(scripted(id++, {x, y}, {x - 11.0, y + 0.3}, 1.2, 0.0));
+  }
+  for (double x : {7.0, 8.2, 9.4}) s.people.push_back(scripted(id++, {x, 0.8}, {x + 1.0, 9.5}, 1.0, 0.0));
+  const RuleSet R;
+  const ScenarioRun on = runScenario(s, PlannerKind::kSocial, R, 1);
+  ControllerParams no_crowd;
+  no_crowd.crowd.enabled = false;
+  const ScenarioRun off = runScenario(s, PlannerKind::kSocial, R, 1, no_crowd);
+  const ScenarioRun prr = runScenario(s, PlannerKind::kReactive, R, 1);
+  int entered = 0;
+  for (const SimEvent& e : on.sim.events) entered += e.type == "crowd" && e.reason == "enter";
+  EXPECT_GE(entered, 1);
+  EXPECT_TRUE(on.metrics.success);
+  EXPECT_EQ(on.metrics.collisions, 0);
+  EXPECT_EQ(on.metrics.intimate_time_s, 0.0);
+  // The scene is hard enough to matter: the purely reactive robot touches people in it.
+  EXPECT_GE(prr.metrics.collisions, 1);
+  EXPECT_LT(on.metrics.weighted_discomfort, prr.metrics.weighted_discomfort);
+  // With the crowd mode off, the thesis planner's group handling also copes with this scripted
+  // scene (both score 0 today); the crowd mode must not do worse.
+  EXPECT_LE(on.metrics.weighted_discomfort, off.metrics.weighted_discomfort);
+}
+
 }  // namespace
 }  // namespace manava::navigation

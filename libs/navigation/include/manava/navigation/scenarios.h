@@ -49,6 +49,11 @@ std::optional<Scenario> scriptedScenario(const std::string& name);
 /// Robots cross the crowd between start/goal pairs. Empty when the data is absent.
 std::vector<Scenario> replayScenarios(const std::filesystem::path& shared_data_dir, int pairs_per_map = 2);
 
+/// A larger replay set that averages out single crowds: zara01, zara02 and students03 at five
+/// 60 s windows each (none the same as replayScenarios'), four robot start/goal pairs on the open
+/// space (across, both diagonals, along): 60 runs. Empty when the data is absent.
+std::vector<Scenario> extendedReplayScenarios(const std::filesystem::path& shared_data_dir);
+
 /// A run of one planner on one scenario.
 struct ScenarioRun {
   std::string scenario;
