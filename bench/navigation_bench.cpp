@@ -1,11 +1,14 @@
 // Planning time of the socially-aware planner on the LAAS map (or the bundled synthetic map
 // data/maps/corridor_door_hall when shared data is absent), beside plain A* in the same binary;
 // the ratio is a counter. Cold = every cache dropped first; warm/replan = goal field cached.
+// BM_CrowdPlan times one space-time search of the crowd mode among 10/20/40 seeded walkers.
 #include <benchmark/benchmark.h>
 
 #include <optional>
 
 #include "manava/core/file_io.h"
+#include "manava/core/random.h"
+#include "manava/navigation/crowd_planner.h"
 #include "manava/navigation/scenarios.h"
 #include "manava/navigation/social_planner.h"
 
@@ -112,6 +115,50 @@ void BM_SocialReplanWithPerson(benchmark::State& st) {
   st.counters["not_ok"] = wrong;
 }
 BENCHMARK(BM_SocialReplanWithPerson)->Unit(benchmark::kMillisecond);
+
+void BM_CrowdPlan(benchmark::State& st) {
+  // One search of the crowd mode on a 30 m x 20 m open space: the robot at (10, 10) heading for
+  // (25, 10), N walkers (seeded) within 8 m of it, 0.8-1.4 m/s in random directions. Plain A* on
+  // the planner fixture's map runs in the same loop for the ratio.
+  const int n = static_cast<int>(st.range(0));
+  OccupancyGrid g(600, 400, 0.05);
+  g.fillRect({0, 0}, {30, 0.05}, CellState::kOccupied);
+  g.fillRect({0, 19.95}, {30, 20}, CellState::kOccupied);
+  g.fillRect({0, 0}, {0.05, 20}, CellState::kOccupied);
+  g.fillRect({29.95, 0}, {30, 20}, CellState::kOccupied);
+  const Structure structure = buildStructure(g);
+  const RuleSet rules;
+  CrowdPlanner planner(g, structure, rules);
+  const manava::Vec2 start(10, 10), goal(25, 10);
+  manava::Rng rng(7);
+  std::vector<PersonState> people;
+  while (static_cast<int>(people.size()) < n) {
+    PersonState h;
+    h.id = static_cast<int>(people.size()) + 1;
+    h.p_M = start + manava::Vec2(rng.uniform(-8, 8), rng.uniform(-8, 8));
+    if ((h.p_M - start).norm() < 1.5 || (h.p_M - start).norm() > 8.0) continue;
+    const double a = rng.uniform(-manava::kPi, manava::kPi);
+    h.v_M = rng.uniform(0.8, 1.4) * manava::Vec2(std::cos(a), std::sin(a));
+    people.push_back(h);
+  }
+  const auto to_go = [&](const manava::Vec2& p) { return (goal - p).norm(); };
+  const Fixture& f = fixture();
+  SocialPlanner reference(f.map, f.structure, RuleSet{});
+  double crowd = 0, astar = 0;
+  int expansions = 0;
+  for (auto _ : st) {
+    const CrowdPlan c = planner.plan(start, 0.0, 0.7, people, to_go, manava::Deadline::never());
+    st.PauseTiming();
+    const PlanResult a = reference.planShortest(f.request);
+    crowd += c.plan_ms;
+    astar += a.plan_ms;
+    expansions = c.expansions;
+    st.ResumeTiming();
+  }
+  st.counters["expansions"] = expansions;
+  st.counters["ratio_vs_astar"] = astar > 0 ? crowd / astar : 0.0;
+}
+BENCHMARK(BM_CrowdPlan)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 
 void BM_BuildStructure(benchmark::State& st) {
   const Fixture& f = fixture();

@@ -68,7 +68,10 @@ double CrowdPlanner::stepCost(const Vec2& a, const Vec2& b, int layer, double he
           cost += trust * dt * (front ? P.personal_front_cost_per_s : P.personal_cost_per_s);
         }
         // III: the longitudinal coordinate changes sign near a walker (the metrics' pass rule).
-        if (h.moving && (q_prev.x() > 0) != (q.x() > 0) && (prox.social.contains(q) || prox.social.contains(q_prev))) {
+        // The social region grows like the personal one, or a path that keeps out of the grown
+        // personal region would pass outside the social one and never learn its side.
+        const RegionShape social = prox.social.grown(grow, grow, grow, grow);
+        if (h.moving && (q_prev.x() > 0) != (q.x() > 0) && (social.contains(q) || social.contains(q_prev))) {
           const EncounterKind kind = classifyEncounter(heading, h.heading);
           if (kind != EncounterKind::kCrossing) {
             const bool overtaken = q_prev.x() >= 0 && kind == EncounterKind::kOvertaking;
@@ -149,7 +152,8 @@ CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double spe
       result = i;
       break;
     }
-    if (++expansions > P.max_expansions || deadline.expired()) break;
+    if (expansions >= P.max_expansions || deadline.expired()) break;
+    ++expansions;
     auto push = [&](const Vec2& p, double heading, double speed, double extra) {
       const int s = slot(p, n.layer + 1);
       if (s < 0) return;
