@@ -5,6 +5,7 @@
 #include "manava/navigation/crowd_planner.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -42,41 +43,53 @@ double CrowdPlanner::stepCost(const Vec2& a, const Vec2& b, int layer, double he
   const double front_cos = std::cos(deg2rad(45.0));
   const double dt = P.step_s / kSubsteps;
   const std::size_t n = people_.size();
+  // What depends on the sub-step time only: trust in the prediction and the grown regions.
+  struct Sub {
+    double trust;
+    RegionShape personal, social;
+  };
+  std::array<Sub, kSubsteps + 1> sub;
+  for (int s = 1; s <= kSubsteps; ++s) {
+    const double t = (layer * kSubsteps + s) * dt;
+    const double grow = P.prediction_growth_mps * t;
+    // The social region grows like the personal one, or a path that keeps out of the grown
+    // personal region would pass outside the social one and never learn its side.
+    sub[static_cast<std::size_t>(s)] = {1.0 - P.uncertainty_discount * std::min(1.0, t / P.horizon_s),
+                                        prox.personal.grown(grow, grow, grow, grow),
+                                        prox.social.grown(grow, grow, grow, grow)};
+  }
+  const Vec2 mid = 0.5 * (a + b);
+  const double half_step = 0.5 * (b - a).norm();
   double cost = 0.0;
   for (const std::size_t j : near_) {
     const Person& h = people_[j];
+    const Vec2* track = &predicted_[static_cast<std::size_t>(layer * kSubsteps) * n + j];  // stride n
     // Quick reject: no region of this person reaches the step's segment (positions at both ends
     // of the step bound the motion of both).
-    const Vec2& h0 = predicted_[static_cast<std::size_t>(layer * kSubsteps) * n + j];
-    const Vec2& h1 = predicted_[static_cast<std::size_t>((layer + 1) * kSubsteps) * n + j];
-    const double reach = reach_m_ + 0.5 * ((b - a).norm() + (h1 - h0).norm());
-    if ((0.5 * (a + b) - 0.5 * (h0 + h1)).squaredNorm() > reach * reach) continue;
+    const Vec2& h1 = track[kSubsteps * n];
+    const double reach = reach_m_ + half_step + 0.5 * (h1 - track[0]).norm();
+    if ((mid - 0.5 * (track[0] + h1)).squaredNorm() > reach * reach) continue;
+    const double contact = h.radius + rr + P.contact_gap_m;
     Vec2 q_prev = Vec2::Zero();
     for (int s = 0; s <= kSubsteps; ++s) {
-      const double t = (layer * kSubsteps + s) * dt;
-      const Vec2 x = a + (static_cast<double>(s) / kSubsteps) * (b - a);
-      const Vec2 d = x - predicted_[static_cast<std::size_t>(layer * kSubsteps + s) * n + j];
+      const Vec2 d = a + (static_cast<double>(s) / kSubsteps) * (b - a) - track[static_cast<std::size_t>(s) * n];
       const Vec2 q(h.cos_h * d.x() + h.sin_h * d.y(), -h.sin_h * d.x() + h.cos_h * d.y());
       if (s > 0) {
-        if (d.norm() - h.radius - rr < P.contact_gap_m) return -1.0;
-        const double trust = 1.0 - P.uncertainty_discount * std::min(1.0, t / P.horizon_s);
-        const double grow = P.prediction_growth_mps * t;
+        if (d.squaredNorm() < contact * contact) return -1.0;
+        const Sub& u = sub[static_cast<std::size_t>(s)];
         if (prox.intimate.contains(q)) {
-          cost += trust * dt * P.intimate_cost_per_s;
-        } else if (prox.personal.grown(grow, grow, grow, grow).contains(q)) {
+          cost += u.trust * dt * P.intimate_cost_per_s;
+        } else if (u.personal.contains(q)) {
           const bool front = q.x() > 0 && q.x() >= front_cos * q.norm();
-          cost += trust * dt * (front ? P.personal_front_cost_per_s : P.personal_cost_per_s);
+          cost += u.trust * dt * (front ? P.personal_front_cost_per_s : P.personal_cost_per_s);
         }
         // III: the longitudinal coordinate changes sign near a walker (the metrics' pass rule).
-        // The social region grows like the personal one, or a path that keeps out of the grown
-        // personal region would pass outside the social one and never learn its side.
-        const RegionShape social = prox.social.grown(grow, grow, grow, grow);
-        if (h.moving && (q_prev.x() > 0) != (q.x() > 0) && (social.contains(q) || social.contains(q_prev))) {
+        if (h.moving && (q_prev.x() > 0) != (q.x() > 0) && (u.social.contains(q) || u.social.contains(q_prev))) {
           const EncounterKind kind = classifyEncounter(heading, h.heading);
           if (kind != EncounterKind::kCrossing) {
             const bool overtaken = q_prev.x() >= 0 && kind == EncounterKind::kOvertaking;
             const double ideal = overtaken ? -rules_.sideSign() : rules_.sideSign();
-            if ((q.y() >= 0 ? 1.0 : -1.0) != ideal) cost += trust * P.wrong_side_cost;
+            if ((q.y() >= 0 ? 1.0 : -1.0) != ideal) cost += u.trust * P.wrong_side_cost;
           }
         }
       }
@@ -201,7 +214,8 @@ CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double spe
         const double c = stepCost(n.p, p, n.layer, dir);
         if (c < 0.0) continue;
         const double retreat = std::max(0.0, to_go(p) - to_go(n.p));
-        push(p, dir, v, c + P.turn_cost_per_rad * turn + P.retreat_cost_per_m * retreat);
+        push(p, dir, v,
+             c + P.turn_cost_per_rad * turn + P.retreat_cost_per_m * retreat + P.distance_cost_per_m * v * P.step_s);
       }
     }
   }

@@ -6,15 +6,6 @@
 
 namespace manava::navigation {
 
-bool RegionShape::contains(const Vec2& p) const {
-  const double a = p.x() >= 0.0 ? front_m : back_m;
-  const double b = p.y() >= 0.0 ? left_m : right_m;
-  if (a <= 0.0 || b <= 0.0) return false;
-  const double u = p.x() / a;
-  const double v = p.y() / b;
-  return u * u + v * v <= 1.0;
-}
-
 const char* toString(Zone z) {
   switch (z) {
     case Zone::kIntimate: return "intimate";

@@ -32,6 +32,7 @@ struct CrowdPlannerParams {
   double intimate_cost_per_s = 12.0;         ///< robot inside their intimate space
   double wrong_side_cost = 2.0;              ///< a head-on pass or overtaking on the wrong side (III)
   double turn_cost_per_rad = 0.15;
+  double distance_cost_per_m = 0.0;          ///< per metre driven (on top of time): shorter detours
   double retreat_cost_per_m = 0.0;           ///< per metre a step adds to the distance to go (0: fleeing a walker is fine)
   double uncertainty_discount = 0.5;         ///< people costs at the horizon weigh (1 - this)
   double prediction_growth_mps = 0.3;        ///< regions grow by this per second of prediction (walkers turn)

@@ -23,8 +23,16 @@ struct RegionShape {
   double back_m = 1.0;
   double left_m = 1.0;
   double right_m = 1.0;
-  /// True when p_H (person frame) lies inside or on the boundary.
-  bool contains(const Vec2& p_H) const;
+  /// True when p_H (person frame) lies inside or on the boundary. Inline: the crowd planner asks
+  /// it millions of times per second.
+  bool contains(const Vec2& p_H) const {
+    const double a = p_H.x() >= 0.0 ? front_m : back_m;
+    const double b = p_H.y() >= 0.0 ? left_m : right_m;
+    if (a <= 0.0 || b <= 0.0) return false;
+    const double u = p_H.x() / a;
+    const double v = p_H.y() / b;
+    return u * u + v * v <= 1.0;
+  }
   RegionShape grown(double front, double back, double left, double right) const {
     return {front_m + front, back_m + back, left_m + left, right_m + right};
   }
