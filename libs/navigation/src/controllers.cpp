@@ -223,8 +223,8 @@ RobotCommand NavigationController::followCrowdPlan(const WorldView& view) {
   const CrowdPlan& cp = crowd_plan_;
   if (cp.p_M.size() < 2) return safetyFilter(view, {0.0, 0.0}, goal_);
   const double step = params_.crowd.planner.step_s;
-  const auto k = std::min(cp.p_M.size() - 2,
-                          static_cast<std::size_t>(std::max(0.0, (view.t_s - crowd_planned_at_) / step)));
+  const auto k =
+      std::min(cp.p_M.size() - 2, static_cast<std::size_t>(std::max(0.0, (view.t_s - crowd_planned_at_) / step)));
   const Vec2 u = (cp.p_M[k + 1] - cp.p_M[k]) / step;
   RobotCommand cmd;
   if (u.norm() > 0.05) {

@@ -137,7 +137,8 @@ CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double spe
     std::fill(stamp_.begin(), stamp_.end(), 0);
     generation_ = 1;
   }
-  const double v_top = std::max(rules_.robot.max_speed_mps, *std::max_element(P.speeds_mps.begin(), P.speeds_mps.end()));
+  const double v_top =
+      std::max(rules_.robot.max_speed_mps, *std::max_element(P.speeds_mps.begin(), P.speeds_mps.end()));
   const double clearance = rules_.robot.radius_m + 0.05;
   const double max_step_m = v_top * P.step_s;
   auto heuristic = [&](const Vec2& p) { return P.heuristic_weight * to_go(p) / v_top; };

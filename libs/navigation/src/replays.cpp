@@ -88,8 +88,9 @@ std::vector<Scenario> extendedReplayScenarios(const std::filesystem::path& data)
   const auto ped = data / "pedestrians";
   std::error_code ec;
   if (!std::filesystem::exists(ped / "zara01.csv", ec)) return out;
-  const std::vector<std::pair<std::string, std::vector<double>>> windows{
-      {"zara01", {60, 120, 180, 240, 300}}, {"zara02", {100, 150, 210, 300, 360}}, {"students03", {30, 90, 120, 150, 180}}};
+  const std::vector<std::pair<std::string, std::vector<double>>> windows{{"zara01", {60, 120, 180, 240, 300}},
+                                                                         {"zara02", {100, 150, 210, 300, 360}},
+                                                                         {"students03", {30, 90, 120, 150, 180}}};
   // Across the flow (vertical), both diagonals, and along the long side.
   const std::vector<std::pair<Vec2, Vec2>> sg{
       {{15.0, 1.5}, {15.0, 18.5}}, {{2.0, 3.0}, {28.0, 17.0}}, {{2.0, 17.0}, {28.0, 3.0}}, {{1.5, 10.0}, {28.5, 10.0}}};
@@ -98,10 +99,10 @@ std::vector<Scenario> extendedReplayScenarios(const std::filesystem::path& data)
     for (double t0 : starts) {
       const auto tracks = windowed(ped / (name + ".csv"), t0, {15.0, 10.0}, 0.0);
       for (std::size_t k = 0; k < sg.size(); ++k) {
-        out.push_back(openSpaceRun("ucyx_" + name + "_" + std::to_string(static_cast<int>(t0)) + "_" + std::to_string(k),
-                                   "UCY " + name + " window at " + std::to_string(static_cast<int>(t0)) +
-                                       " s replayed on open space",
-                                   g, tracks, sg[k].first, sg[k].second));
+        out.push_back(openSpaceRun(
+            "ucyx_" + name + "_" + std::to_string(static_cast<int>(t0)) + "_" + std::to_string(k),
+            "UCY " + name + " window at " + std::to_string(static_cast<int>(t0)) + " s replayed on open space", g,
+            tracks, sg[k].first, sg[k].second));
       }
     }
   }

@@ -21,14 +21,14 @@ struct Near {
   double radius;
   double cos_h, sin_h;
   bool moving;
-  bool inside0;     ///< the robot is in their personal space already
+  bool inside0;  ///< the robot is in their personal space already
   double heading;
 };
 
 struct Rollout {
   double collision_s = kInf;  ///< first time a gap < contact
   double min_gap_m = kInf;
-  double end_gap_m = kInf;    ///< smallest gap at the last step
+  double end_gap_m = kInf;     ///< smallest gap at the last step
   bool robot_closing = false;  ///< at the first contact the robot itself moves towards that person
   bool hits_wall = false;
   double social = 0.0;  ///< predicted discomfort (weighted entries, wrong-side passes, time inside)

@@ -38,13 +38,13 @@ struct SafetyParams {
   double closing_speed_mps = 0.1;  ///< fallback: contacts where the robot closes faster than this rank last
   // Crowd terms: people do not always react (replayed tracks), so the robot itself keeps out of
   // their predicted personal space and passes them on the conventional side.
-  bool social = true;                ///< score rollouts by the discomfort they would cause
-  double entry_discount = 0.5;       ///< an entry at the horizon weighs (1 - this) of an immediate one
-  double inside_cost_per_s = 2.0;    ///< cost per second in the personal space of someone already inside it
-  double wrong_side_weight = 1.0;    ///< multiplies the W7..W10 weight of a predicted wrong-side pass
-  double side_step_turn_s = 0.8;     ///< side-step candidates turn this long, then go straight
-  double progress_weight = 1.0;      ///< cost per metre of progress lost against the tracking command
-  double carrot_m = 2.0;             ///< progress is measured towards the path point this far ahead
+  bool social = true;              ///< score rollouts by the discomfort they would cause
+  double entry_discount = 0.5;     ///< an entry at the horizon weighs (1 - this) of an immediate one
+  double inside_cost_per_s = 2.0;  ///< cost per second in the personal space of someone already inside it
+  double wrong_side_weight = 1.0;  ///< multiplies the W7..W10 weight of a predicted wrong-side pass
+  double side_step_turn_s = 0.8;   ///< side-step candidates turn this long, then go straight
+  double progress_weight = 1.0;    ///< cost per metre of progress lost against the tracking command
+  double carrot_m = 2.0;           ///< progress is measured towards the path point this far ahead
 };
 
 /// When the social robot hands its people to the CrowdPlanner and back: with `min_people` or

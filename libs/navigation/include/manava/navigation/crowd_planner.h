@@ -19,25 +19,25 @@ namespace manava::navigation {
 
 /// Settings of the space–time search. Costs are in seconds of travel time.
 struct CrowdPlannerParams {
-  double step_s = 0.5;                       ///< time per search step (one layer)
-  double horizon_s = 6.0;                    ///< search depth
+  double step_s = 0.5;                             ///< time per search step (one layer)
+  double horizon_s = 6.0;                          ///< search depth
   std::vector<double> speeds_mps{0.35, 0.7, 1.0};  ///< move speeds per step (plus waiting)
-  int headings = 16;                         ///< move directions per step
-  double max_turn_rad = 1.6;                 ///< largest heading change of one step while moving
-  double cell_m = 0.2;                       ///< duplicate detection: one node per cell and layer
-  double window_m = 8.0;                     ///< half-size of the searched square around the robot
-  double people_range_m = 10.0;              ///< people farther than this are ignored
-  double personal_cost_per_s = 3.0;          ///< robot inside a person's personal space, at their side
-  double personal_front_cost_per_s = 4.5;    ///< … in front of them (the thesis weighs front higher)
-  double intimate_cost_per_s = 12.0;         ///< robot inside their intimate space
-  double wrong_side_cost = 2.0;              ///< a head-on pass or overtaking on the wrong side (III)
+  int headings = 16;                               ///< move directions per step
+  double max_turn_rad = 1.6;                       ///< largest heading change of one step while moving
+  double cell_m = 0.2;                             ///< duplicate detection: one node per cell and layer
+  double window_m = 8.0;                           ///< half-size of the searched square around the robot
+  double people_range_m = 10.0;                    ///< people farther than this are ignored
+  double personal_cost_per_s = 3.0;                ///< robot inside a person's personal space, at their side
+  double personal_front_cost_per_s = 4.5;          ///< … in front of them (the thesis weighs front higher)
+  double intimate_cost_per_s = 12.0;               ///< robot inside their intimate space
+  double wrong_side_cost = 2.0;                    ///< a head-on pass or overtaking on the wrong side (III)
   double turn_cost_per_rad = 0.15;
-  double distance_cost_per_m = 0.0;          ///< per metre driven (on top of time): shorter detours
-  double retreat_cost_per_m = 0.0;           ///< per metre a step adds to the distance to go (0: fleeing a walker is fine)
-  double uncertainty_discount = 0.5;         ///< people costs at the horizon weigh (1 - this)
-  double prediction_growth_mps = 0.3;        ///< regions grow by this per second of prediction (walkers turn)
-  double contact_gap_m = 0.25;               ///< body gap below which a step collides (a margin: walkers turn)
-  double heuristic_weight = 1.0;  ///< > 1: weighted A*, fewer expansions, paths within this factor
+  double distance_cost_per_m = 0.0;    ///< per metre driven (on top of time): shorter detours
+  double retreat_cost_per_m = 0.0;     ///< per metre a step adds to the distance to go (0: fleeing a walker is fine)
+  double uncertainty_discount = 0.5;   ///< people costs at the horizon weigh (1 - this)
+  double prediction_growth_mps = 0.3;  ///< regions grow by this per second of prediction (walkers turn)
+  double contact_gap_m = 0.25;         ///< body gap below which a step collides (a margin: walkers turn)
+  double heuristic_weight = 1.0;       ///< > 1: weighted A*, fewer expansions, paths within this factor
   int max_expansions = 6000;
 };
 
@@ -96,9 +96,9 @@ class CrowdPlanner {
   CrowdPlannerParams params_;
   // Scratch, reused between calls.
   std::vector<Person> people_;
-  std::vector<Vec2> predicted_;  ///< [sub-step][person] linear predictions
+  std::vector<Vec2> predicted_;    ///< [sub-step][person] linear predictions
   std::vector<std::size_t> near_;  ///< people that matter to the node being expanded
-  double reach_m_ = 0.0;         ///< farthest any region of a person reaches (plus the robot radius)
+  double reach_m_ = 0.0;           ///< farthest any region of a person reaches (plus the robot radius)
   std::vector<Node> nodes_;
   std::vector<int> open_;
   std::vector<double> best_g_;
