@@ -121,11 +121,7 @@ void BM_CrowdPlan(benchmark::State& st) {
   // (25, 10), N walkers (seeded) within 8 m of it, 0.8-1.4 m/s in random directions. Plain A* on
   // the planner fixture's map runs in the same loop for the ratio.
   const int n = static_cast<int>(st.range(0));
-  OccupancyGrid g(600, 400, 0.05);
-  g.fillRect({0, 0}, {30, 0.05}, CellState::kOccupied);
-  g.fillRect({0, 19.95}, {30, 20}, CellState::kOccupied);
-  g.fillRect({0, 0}, {0.05, 20}, CellState::kOccupied);
-  g.fillRect({29.95, 0}, {30, 20}, CellState::kOccupied);
+  const OccupancyGrid g = walledArea(30.0, 20.0);
   const Structure structure = buildStructure(g);
   const RuleSet rules;
   CrowdPlanner planner(g, structure, rules);

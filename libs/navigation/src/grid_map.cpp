@@ -174,4 +174,15 @@ void writeRosMap(const OccupancyGrid& grid, const std::filesystem::path& yaml_pa
   writeFileAtomic(yaml_path, y.str());
 }
 
+OccupancyGrid walledArea(double width_m, double height_m, double resolution_m) {
+  OccupancyGrid g(static_cast<int>(std::lround(width_m / resolution_m)),
+                  static_cast<int>(std::lround(height_m / resolution_m)), resolution_m);
+  const double r = resolution_m;
+  g.fillRect({0, 0}, {width_m, r}, CellState::kOccupied);
+  g.fillRect({0, height_m - r}, {width_m, height_m}, CellState::kOccupied);
+  g.fillRect({0, 0}, {r, height_m}, CellState::kOccupied);
+  g.fillRect({width_m - r, 0}, {width_m, height_m}, CellState::kOccupied);
+  return g;
+}
+
 }  // namespace manava::navigation

@@ -55,14 +55,7 @@ Vec2 nearestFree(const OccupancyGrid& g, const Structure& st, const Vec2& want, 
 }
 
 /// The 30 m × 20 m walled open space the UCY windows are replayed on.
-OccupancyGrid openSpace() {
-  OccupancyGrid g(600, 400, 0.05);
-  g.fillRect({0, 0}, {30, 0.05}, CellState::kOccupied);
-  g.fillRect({0, 19.95}, {30, 20}, CellState::kOccupied);
-  g.fillRect({0, 0}, {0.05, 20}, CellState::kOccupied);
-  g.fillRect({29.95, 0}, {30, 20}, CellState::kOccupied);
-  return g;
-}
+OccupancyGrid openSpace() { return walledArea(30.0, 20.0); }
 
 Scenario openSpaceRun(const std::string& name, const std::string& description, const OccupancyGrid& g,
                       const std::vector<Track>& tracks, const Vec2& start, const Vec2& goal) {

@@ -17,14 +17,7 @@ namespace manava::navigation {
 namespace {
 
 /// Open 20 m × 10 m box, as in metrics_test and safety_test.
-OccupancyGrid openBox() {
-  OccupancyGrid g(400, 200, 0.05);
-  g.fillRect({0, 0}, {20, 0.05}, CellState::kOccupied);
-  g.fillRect({0, 9.95}, {20, 10}, CellState::kOccupied);
-  g.fillRect({0, 0}, {0.05, 10}, CellState::kOccupied);
-  g.fillRect({19.95, 0}, {20, 10}, CellState::kOccupied);
-  return g;
-}
+OccupancyGrid openBox() { return walledArea(20.0, 10.0); }
 
 /// The planner borrows grid and structure, so both live here.
 struct World {

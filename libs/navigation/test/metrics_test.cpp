@@ -10,14 +10,7 @@ namespace manava::navigation {
 namespace {
 
 /// Open 20 m × 10 m box (clearance everywhere far above the 1.25 m narrow limit at y ≈ 4–6).
-OccupancyGrid openBox() {
-  OccupancyGrid g(400, 200, 0.05);
-  g.fillRect({0, 0}, {20, 0.05}, CellState::kOccupied);
-  g.fillRect({0, 9.95}, {20, 10}, CellState::kOccupied);
-  g.fillRect({0, 0}, {0.05, 10}, CellState::kOccupied);
-  g.fillRect({19.95, 0}, {20, 10}, CellState::kOccupied);
-  return g;
-}
+OccupancyGrid openBox() { return walledArea(20.0, 10.0); }
 
 /// Straight motion from a at velocity v, sampled every 0.1 s for `duration` seconds.
 std::vector<TrajectorySample> line(const Vec2& a, const Vec2& v, double duration, double facing) {

@@ -10,11 +10,7 @@ namespace {
 Scenario openArea() {
   Scenario s;
   s.name = "safety";
-  s.map = OccupancyGrid(400, 200, 0.05);
-  s.map.fillRect({0, 0}, {20, 0.05}, CellState::kOccupied);
-  s.map.fillRect({0, 9.95}, {20, 10}, CellState::kOccupied);
-  s.map.fillRect({0, 0}, {0.05, 10}, CellState::kOccupied);
-  s.map.fillRect({19.95, 0}, {20, 10}, CellState::kOccupied);
+  s.map = walledArea(20.0, 10.0);
   s.max_time_s = 30.0;
   return s;
 }

@@ -66,6 +66,10 @@ class OccupancyGrid {
   std::vector<CellState> cells_;
 };
 
+/// A free width × height area (metres, origin at 0) enclosed by one-cell walls: the open space of
+/// replays, tests and benchmarks.
+OccupancyGrid walledArea(double width_m, double height_m, double resolution_m = 0.05);
+
 /// Reads a ROS map_server YAML (keys image, resolution, origin, negate, occupied_thresh,
 /// free_thresh, optional mode) and its PGM image (P2 ASCII or P5 binary, maxval <= 255).
 /// Occupancy p = (255 - v)/255 (negate 0) or v/255 (negate 1), both scaled by maxval;
