@@ -37,3 +37,13 @@ prediction_horizon_s: 10.0
 max_static_iterations: 6
 max_dynamic_iterations: 6
 weights: [1, 2, 4, 3, 3, 1, 4, 3, 2, 1]   # W1..W10 of thesis Fig. 6.15
+crowd:                     # crowd mode: space-time planning among many people (docs/navigation.md)
+  enabled: true
+  min_people: 4            # visible people within radius_m that switch it on
+  exit_people: 2           # it switches off below this many
+  radius_m: 4.0
+  personal_front_cost_per_s: 4.5   # seconds of travel time worth one second in front of a person, in their personal space
+  personal_side_cost_per_s: 3.0    # ... at their side or back
+  intimate_cost_per_s: 12.0
+  wrong_side_cost: 2.0             # a head-on pass or overtaking on the wrong side
+  prediction_growth_mps: 0.3       # regions grow by this per second of prediction (walkers turn)

@@ -191,7 +191,7 @@ RobotCommand NavigationController::follow(const WorldView& view) {
 }
 
 bool NavigationController::updateCrowdMode(const WorldView& view, std::vector<SimEvent>& events) {
-  const CrowdParams& C = params_.crowd;
+  const CrowdRules& C = rules_.crowd;
   if (kind_ != PlannerKind::kSocial || !C.enabled) return false;
   int near = 0;
   for (std::size_t i = 0; i < view.people.size(); ++i) {
@@ -206,7 +206,7 @@ bool NavigationController::updateCrowdMode(const WorldView& view, std::vector<Si
     events.push_back({view.t_s, "crowd", "leave", -1, "", static_cast<double>(near)});
     replan(view, "crowd_left", events, true);
   }
-  if (in_crowd_ && view.t_s - crowd_planned_at_ >= C.replan_s - 1e-9) {
+  if (in_crowd_ && view.t_s - crowd_planned_at_ >= params_.crowd.replan_s - 1e-9) {
     // Distance to go from the social planner's cached goal field (walls included); straight-line
     // distance when that field is not there (e.g. a goal on the grid's outer ring).
     const bool field = std::isfinite(planner_->distanceToGoal(goal_));

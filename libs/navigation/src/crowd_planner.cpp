@@ -38,6 +38,7 @@ int CrowdPlanner::slot(const Vec2& p, int layer) const {
 
 double CrowdPlanner::stepCost(const Vec2& a, const Vec2& b, int layer, double heading) const {
   const CrowdPlannerParams& P = params_;
+  const CrowdRules& C = rules_.crowd;
   const ProximityParams& prox = rules_.proximity;
   const double rr = rules_.robot.radius_m;
   const double front_cos = std::cos(deg2rad(45.0));
@@ -51,7 +52,7 @@ double CrowdPlanner::stepCost(const Vec2& a, const Vec2& b, int layer, double he
   std::array<Sub, kSubsteps + 1> sub;
   for (int s = 1; s <= kSubsteps; ++s) {
     const double t = (layer * kSubsteps + s) * dt;
-    const double grow = P.prediction_growth_mps * t;
+    const double grow = C.prediction_growth_mps * t;
     // The social region grows like the personal one, or a path that keeps out of the grown
     // personal region would pass outside the social one and never learn its side.
     sub[static_cast<std::size_t>(s)] = {1.0 - P.uncertainty_discount * std::min(1.0, t / P.horizon_s),
@@ -78,10 +79,10 @@ double CrowdPlanner::stepCost(const Vec2& a, const Vec2& b, int layer, double he
         if (d.squaredNorm() < contact * contact) return -1.0;
         const Sub& u = sub[static_cast<std::size_t>(s)];
         if (prox.intimate.contains(q)) {
-          cost += u.trust * dt * P.intimate_cost_per_s;
+          cost += u.trust * dt * C.intimate_cost_per_s;
         } else if (u.personal.contains(q)) {
           const bool front = q.x() > 0 && q.x() >= front_cos * q.norm();
-          cost += u.trust * dt * (front ? P.personal_front_cost_per_s : P.personal_cost_per_s);
+          cost += u.trust * dt * (front ? C.personal_front_cost_per_s : C.personal_side_cost_per_s);
         }
         // III: the longitudinal coordinate changes sign near a walker (the metrics' pass rule).
         if (h.moving && (q_prev.x() > 0) != (q.x() > 0) && (u.social.contains(q) || u.social.contains(q_prev))) {
@@ -89,7 +90,7 @@ double CrowdPlanner::stepCost(const Vec2& a, const Vec2& b, int layer, double he
           if (kind != EncounterKind::kCrossing) {
             const bool overtaken = q_prev.x() >= 0 && kind == EncounterKind::kOvertaking;
             const double ideal = overtaken ? -rules_.sideSign() : rules_.sideSign();
-            if ((q.y() >= 0 ? 1.0 : -1.0) != ideal) cost += u.trust * P.wrong_side_cost;
+            if ((q.y() >= 0 ? 1.0 : -1.0) != ideal) cost += u.trust * C.wrong_side_cost;
           }
         }
       }
@@ -123,7 +124,7 @@ CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double spe
   const RegionShape& so = rules_.proximity.social;
   const double grown_personal = std::max({rules_.proximity.personal.front_m, rules_.proximity.personal.back_m,
                                           rules_.proximity.personal.left_m, rules_.proximity.personal.right_m}) +
-                                P.prediction_growth_mps * P.horizon_s;
+                                rules_.crowd.prediction_growth_mps * P.horizon_s;
   reach_m_ = std::max({so.front_m, so.back_m, so.left_m, so.right_m, grown_personal}) + rules_.robot.radius_m;
   side_cells_ = static_cast<int>(std::ceil(2.0 * P.window_m / P.cell_m));
   origin_ = start_M - Vec2::Constant(P.window_m);

@@ -39,13 +39,32 @@ void readDouble(const YamlValue& v, std::string_view key, double& out, bool posi
   if (auto x = v.find(key)) out = positive ? x->asPositive() : x->asNonNegative();
 }
 
+void readCrowd(const YamlValue& v, CrowdRules& c) {
+  v.allowOnly({"enabled", "min_people", "exit_people", "radius_m", "personal_front_cost_per_s",
+               "personal_side_cost_per_s", "intimate_cost_per_s", "wrong_side_cost", "prediction_growth_mps"});
+  if (auto x = v.find("enabled")) c.enabled = x->asBool();
+  if (auto x = v.find("min_people")) c.min_people = x->asInt();
+  if (auto x = v.find("exit_people")) c.exit_people = x->asInt();
+  if (c.min_people < 1) v.at("min_people").fail("an integer >= 1", v.at("min_people").describe());
+  if (c.exit_people < 0 || c.exit_people > c.min_people) {
+    const YamlValue& at = v.find("exit_people") ? v.at("exit_people") : v;
+    at.fail("an integer in [0, min_people]", std::to_string(c.exit_people));
+  }
+  readDouble(v, "radius_m", c.radius_m);
+  readDouble(v, "personal_front_cost_per_s", c.personal_front_cost_per_s, false);
+  readDouble(v, "personal_side_cost_per_s", c.personal_side_cost_per_s, false);
+  readDouble(v, "intimate_cost_per_s", c.intimate_cost_per_s, false);
+  readDouble(v, "wrong_side_cost", c.wrong_side_cost, false);
+  readDouble(v, "prediction_growth_mps", c.prediction_growth_mps, false);
+}
+
 }  // namespace
 
 RuleSet ruleSetFromYaml(const YamlValue& doc) {
   RuleSet r;
   doc.allowOnly({"traffic_side", "rules", "robot", "proximity", "groups", "structure", "s1_fraction", "s4_clearance_m",
                  "pass_margin_m", "trigger_range_m", "prediction_horizon_s", "max_static_iterations",
-                 "max_dynamic_iterations", "weights"});
+                 "max_dynamic_iterations", "weights", "crowd"});
   if (auto v = doc.find("traffic_side"))
     r.traffic = v->asEnum({"right", "left"}) == "right" ? TrafficSide::kRight : TrafficSide::kLeft;
   if (auto v = doc.find("rules")) {
@@ -119,6 +138,7 @@ RuleSet ruleSetFromYaml(const YamlValue& doc) {
     const auto w = v->asNumbers(10);
     for (std::size_t i = 0; i < 10; ++i) r.weights[i] = w[i];
   }
+  if (auto v = doc.find("crowd")) readCrowd(*v, r.crowd);
   return r;
 }
 

@@ -128,22 +128,16 @@ void expectHeadOnPass(const RuleSet& R, const CrowdPlannerParams& P, double dir,
   EXPECT_GT(want_y * (passingY(plan, h, P.step_s) - 5.0), 0.0) << "passed on the wrong side";
 }
 
-// KNOWN PLANNER BUG (fails for the walker heading +x): with the default params the robot passes
-// a head-on walker at y < 5 whatever the walker's direction. The personal region grows by
-// prediction_growth_mps (0.3 m/s) to 0.7 + 0.3 * 2.7 ≈ 1.5 m at the side by the passing moment,
-// as wide as the (ungrown) social region the wrong-side cost is gated on, so the cost-free pass
-// lies outside it, the wrong-side cost never applies and grid tie-breaking picks the side.
-// Got: walker at (10, 5) v (1.2, 0), robot (15, 5) heading pi -> goal (5, 5): passes at y ≈ 3.37
-// (expected > 5, the walker's left), plan identical for kRight and kLeft.
+// Once fixed bug: the personal region grows with the prediction time (0.7 + 0.3 * 2.7 ≈ 1.5 m at
+// the side when passing), so the cost-free pass lay outside the ungrown social region the
+// wrong-side cost was gated on, and grid tie-breaking picked the side (always y < 5). The side
+// test now uses the grown social region.
 TEST(CrowdPlanner, HeadOnWalkerIsPassedOnTheirLeft) {
   const RuleSet R;                      // traffic keeps right: pass a walker on their left
   expectHeadOnPass(R, {}, -1.0, -1.0);  // a walker heading -x has their left at -y
   expectHeadOnPass(R, {}, +1.0, +1.0);
 }
 
-// KNOWN PLANNER BUG (fails for the walker heading -x), same cause as above: the default plan
-// does not depend on the traffic side at all. Got: walker (10, 5) v (-1.2, 0), robot (5, 5)
-// heading 0 -> goal (15, 5), kLeft: passes at y ≈ 3.37 (expected > 5, the walker's right).
 TEST(CrowdPlanner, HeadOnPassSideFollowsTheTrafficSide) {
   // The world is mirror-symmetric about y = 5, so only the wrong-side cost can pick the side.
   RuleSet R;
@@ -153,11 +147,10 @@ TEST(CrowdPlanner, HeadOnPassSideFollowsTheTrafficSide) {
 }
 
 TEST(CrowdPlanner, HeadOnPassSideWithoutPredictionGrowth) {
-  // Pins the cause of the two failures above: without region growth the wrong-side cost decides
-  // the side in all four cases.
-  CrowdPlannerParams P;
-  P.prediction_growth_mps = 0.0;
+  // Without region growth the wrong-side cost decides the side in all four cases too.
+  const CrowdPlannerParams P;
   RuleSet right, left;
+  right.crowd.prediction_growth_mps = left.crowd.prediction_growth_mps = 0.0;
   left.traffic = TrafficSide::kLeft;
   expectHeadOnPass(right, P, -1.0, -1.0);
   expectHeadOnPass(right, P, +1.0, +1.0);
@@ -260,9 +253,8 @@ TEST(CrowdPlanner, TinyExpansionBudgetStillGivesAValidPlan) {
   EXPECT_GT(plan.firstVelocity().x(), 0.0);
 }
 
-// KNOWN PLANNER BUG (minor, statistics only): on an early stop `expansions` counts the node at
-// which the search stopped, which was not expanded. Got: max_expansions = 5 in the empty box,
-// start (5, 5) -> goal (15, 5): expansions = 6; an expired deadline reports 1 instead of 0.
+// Once fixed bug: on an early stop `expansions` counted the node at which the search stopped,
+// which was not expanded (6 for a budget of 5; 1 for an expired deadline).
 TEST(CrowdPlanner, ReportedExpansionsRespectTheBudget) {
   const World w(openBox());
   const RuleSet R;

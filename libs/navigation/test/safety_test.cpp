@@ -78,9 +78,9 @@ TEST(Crowd, APlatoonAndACrossingFlowArePassedWithoutContact) {
   for (double x : {7.0, 8.2, 9.4}) s.people.push_back(scripted(id++, {x, 0.8}, {x + 1.0, 9.5}, 1.0, 0.0));
   const RuleSet R;
   const ScenarioRun on = runScenario(s, PlannerKind::kSocial, R, 1);
-  ControllerParams no_crowd;
+  RuleSet no_crowd = R;
   no_crowd.crowd.enabled = false;
-  const ScenarioRun off = runScenario(s, PlannerKind::kSocial, R, 1, no_crowd);
+  const ScenarioRun off = runScenario(s, PlannerKind::kSocial, no_crowd, 1);
   const ScenarioRun prr = runScenario(s, PlannerKind::kReactive, R, 1);
   int entered = 0;
   for (const SimEvent& e : on.sim.events) entered += e.type == "crowd" && e.reason == "enter";

@@ -47,14 +47,9 @@ struct SafetyParams {
   double carrot_m = 2.0;           ///< progress is measured towards the path point this far ahead
 };
 
-/// When the social robot hands its people to the CrowdPlanner and back: with `min_people` or
-/// more visible people within `radius_m` the thesis planner's per-person milestones give way to
-/// the space–time search; below `exit_people` the robot replans its social path and follows it.
+/// Crowd mode timing and search settings. When it switches on and off and what people cost are
+/// rules (RuleSet::crowd, data/navigation/rules.yaml).
 struct CrowdParams {
-  bool enabled = true;
-  int min_people = 4;
-  int exit_people = 2;  ///< hysteresis, so the robot does not flip modes at the edge of a crowd
-  double radius_m = 4.0;
   double replan_s = 0.3;  ///< space–time search period
   CrowdPlannerParams planner;
 };

@@ -17,7 +17,8 @@
 
 namespace manava::navigation {
 
-/// Settings of the space–time search. Costs are in seconds of travel time.
+/// Resolution and limits of the space–time search. What people cost is data:
+/// RuleSet::crowd (data/navigation/rules.yaml, `crowd:`); costs are in seconds of travel time.
 struct CrowdPlannerParams {
   double step_s = 0.5;                             ///< time per search step (one layer)
   double horizon_s = 6.0;                          ///< search depth
@@ -27,17 +28,12 @@ struct CrowdPlannerParams {
   double cell_m = 0.2;                             ///< duplicate detection: one node per cell and layer
   double window_m = 8.0;                           ///< half-size of the searched square around the robot
   double people_range_m = 10.0;                    ///< people farther than this are ignored
-  double personal_cost_per_s = 3.0;                ///< robot inside a person's personal space, at their side
-  double personal_front_cost_per_s = 4.5;          ///< … in front of them (the thesis weighs front higher)
-  double intimate_cost_per_s = 12.0;               ///< robot inside their intimate space
-  double wrong_side_cost = 2.0;                    ///< a head-on pass or overtaking on the wrong side (III)
   double turn_cost_per_rad = 0.15;
-  double distance_cost_per_m = 0.0;    ///< per metre driven (on top of time): shorter detours
-  double retreat_cost_per_m = 0.0;     ///< per metre a step adds to the distance to go (0: fleeing a walker is fine)
-  double uncertainty_discount = 0.5;   ///< people costs at the horizon weigh (1 - this)
-  double prediction_growth_mps = 0.3;  ///< regions grow by this per second of prediction (walkers turn)
-  double contact_gap_m = 0.25;         ///< body gap below which a step collides (a margin: walkers turn)
-  double heuristic_weight = 1.0;       ///< > 1: weighted A*, fewer expansions, paths within this factor
+  double distance_cost_per_m = 0.0;   ///< per metre driven (on top of time): shorter detours
+  double retreat_cost_per_m = 0.0;    ///< per metre a step adds to the distance to go (0: fleeing a walker is fine)
+  double uncertainty_discount = 0.5;  ///< people costs at the horizon weigh (1 - this)
+  double contact_gap_m = 0.25;        ///< body gap below which a step collides (a margin: walkers turn)
+  double heuristic_weight = 1.0;      ///< > 1: weighted A*, fewer expansions, paths within this factor
   int max_expansions = 6000;
 };
 

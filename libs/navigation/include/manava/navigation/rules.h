@@ -86,6 +86,20 @@ struct RuleSwitches {
 using DiscomfortWeights = std::array<double, 10>;
 inline constexpr DiscomfortWeights kThesisWeights{1, 2, 4, 3, 3, 1, 4, 3, 2, 1};
 
+/// Crowd mode (docs/navigation.md): when the social robot hands its people to the space–time
+/// crowd planner, and what a step among people costs there, in seconds of travel time.
+struct CrowdRules {
+  bool enabled = true;
+  int min_people = 4;   ///< visible people within radius_m that switch the crowd mode on
+  int exit_people = 2;  ///< it switches off below this (hysteresis at the edge of a crowd)
+  double radius_m = 4.0;
+  double personal_front_cost_per_s = 4.5;  ///< in a person's personal space, in front of them (W3/W4 > W1/W2)
+  double personal_side_cost_per_s = 3.0;   ///< … at their side or back
+  double intimate_cost_per_s = 12.0;
+  double wrong_side_cost = 2.0;        ///< a head-on pass or overtaking on the wrong side (III)
+  double prediction_growth_mps = 0.3;  ///< regions grow by this per second of prediction (walkers turn)
+};
+
 /// All rules and their parameters. The C-rule distances derive from the robot size only
 /// (spec §3.3 INTERP): d2 = r + m, d1 = d3 = 2 (r + m).
 struct RuleSet {
@@ -104,6 +118,7 @@ struct RuleSet {
   int max_static_iterations = 6;       ///< cap of the IBL fixed point (the thesis converged in 2–3)
   int max_dynamic_iterations = 6;      ///< cap of Algorithm .3 rounds
   DiscomfortWeights weights = kThesisWeights;
+  CrowdRules crowd;
 
   double d1() const { return 2.0 * (robot.radius_m + robot.margin_m); }
   double d2() const { return robot.radius_m + robot.margin_m; }
