@@ -100,10 +100,7 @@ double CrowdPlanner::stepCost(const Vec2& a, const Vec2& b, int layer, double he
   return cost;
 }
 
-CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double speed_mps,
-                             const std::vector<PersonState>& people, const DistanceToGo& to_go,
-                             const Deadline& deadline) {
-  const Stopwatch watch;
+int CrowdPlanner::prepare(const Vec2& start_M, const std::vector<PersonState>& people) {
   const CrowdPlannerParams& P = params_;
   const double moving = rules_.groups.moving_speed_mps;
   people_.clear();
@@ -122,10 +119,11 @@ CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double spe
     }
   }
   const RegionShape& so = rules_.proximity.social;
-  const double grown_personal = std::max({rules_.proximity.personal.front_m, rules_.proximity.personal.back_m,
-                                          rules_.proximity.personal.left_m, rules_.proximity.personal.right_m}) +
-                                rules_.crowd.prediction_growth_mps * P.horizon_s;
+  const RegionShape& pe = rules_.proximity.personal;
+  const double grown_personal =
+      std::max({pe.front_m, pe.back_m, pe.left_m, pe.right_m}) + rules_.crowd.prediction_growth_mps * P.horizon_s;
   reach_m_ = std::max({so.front_m, so.back_m, so.left_m, so.right_m, grown_personal}) + rules_.robot.radius_m;
+  // Slots of (cell, layer), stamped with the call's generation instead of cleared.
   side_cells_ = static_cast<int>(std::ceil(2.0 * P.window_m / P.cell_m));
   origin_ = start_M - Vec2::Constant(P.window_m);
   const std::size_t slots = static_cast<std::size_t>(side_cells_) * side_cells_ * (layers + 1);
@@ -138,28 +136,95 @@ CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double spe
     std::fill(stamp_.begin(), stamp_.end(), 0);
     generation_ = 1;
   }
-  const double v_top =
-      std::max(rules_.robot.max_speed_mps, *std::max_element(P.speeds_mps.begin(), P.speeds_mps.end()));
-  const double clearance = rules_.robot.radius_m + 0.05;
-  const double max_step_m = v_top * P.step_s;
-  auto heuristic = [&](const Vec2& p) { return P.heuristic_weight * to_go(p) / v_top; };
+  v_top_ = std::max(rules_.robot.max_speed_mps, *std::max_element(P.speeds_mps.begin(), P.speeds_mps.end()));
   nodes_.clear();
   open_.clear();
-  const auto worse = [this](int a, int b) {
-    const Node& x = nodes_[static_cast<std::size_t>(a)];
-    const Node& y = nodes_[static_cast<std::size_t>(b)];
-    return x.f != y.f ? x.f > y.f : (x.layer != y.layer ? x.layer < y.layer : a > b);
+  return layers;
+}
+
+bool CrowdPlanner::worse(int a, int b) const {
+  const Node& x = nodes_[static_cast<std::size_t>(a)];
+  const Node& y = nodes_[static_cast<std::size_t>(b)];
+  return x.f != y.f ? x.f > y.f : (x.layer != y.layer ? x.layer < y.layer : a > b);
+}
+
+void CrowdPlanner::push(int parent, const Vec2& p, double heading, double speed, double extra,
+                        const DistanceToGo& to_go) {
+  const Node& n = nodes_[static_cast<std::size_t>(parent)];
+  const int s = slot(p, n.layer + 1);
+  if (s < 0) return;
+  const double g = n.g + params_.step_s + extra;
+  const auto si = static_cast<std::size_t>(s);
+  if (stamp_[si] == generation_ && best_g_[si] <= g) return;
+  const double h = params_.heuristic_weight * to_go(p) / v_top_;
+  if (!std::isfinite(h)) return;
+  stamp_[si] = generation_;
+  best_g_[si] = g;
+  const int layer = n.layer + 1;  // n is invalid once nodes_ grows
+  nodes_.push_back({p, g, g + h, heading, static_cast<float>(speed), layer, parent});
+  open_.push_back(static_cast<int>(nodes_.size()) - 1);
+  std::push_heap(open_.begin(), open_.end(), [this](int a, int b) { return worse(a, b); });
+}
+
+void CrowdPlanner::expand(int i, const DistanceToGo& to_go) {
+  const CrowdPlannerParams& P = params_;
+  const Node n = nodes_[static_cast<std::size_t>(i)];
+  const std::size_t np = people_.size();
+  const double clearance = rules_.robot.radius_m + 0.05;
+  // People who can matter to any step out of this node (their regions reach its children).
+  near_.clear();
+  const double reach = reach_m_ + v_top_ * P.step_s;
+  for (std::size_t j = 0; j < np; ++j) {
+    const Vec2& h0 = predicted_[static_cast<std::size_t>(n.layer * kSubsteps) * np + j];
+    const Vec2& h1 = predicted_[static_cast<std::size_t>((n.layer + 1) * kSubsteps) * np + j];
+    const double r = reach + 0.5 * (h1 - h0).norm();
+    if ((n.p - 0.5 * (h0 + h1)).squaredNorm() <= r * r) near_.push_back(j);
+  }
+  // A child whose slot already holds a cheaper node than this one's lower bound needs no cost.
+  const auto dominated = [&](const Vec2& p) {
+    const int s = slot(p, n.layer + 1);
+    return s < 0 || (stamp_[static_cast<std::size_t>(s)] == generation_ &&
+                     best_g_[static_cast<std::size_t>(s)] <= n.g + P.step_s);
   };
-  double h0 = heuristic(start_M);
+  // Wait in place.
+  const double wait = dominated(n.p) ? -1.0 : stepCost(n.p, n.p, n.layer, n.heading);
+  if (wait >= 0.0) push(i, n.p, n.heading, 0.0, wait, to_go);
+  for (int k = 0; k < P.headings; ++k) {
+    const double dir = wrapAngle(2.0 * kPi * k / P.headings);
+    const double turn = std::abs(wrapAngle(dir - n.heading));
+    if (n.speed > 0.1 && turn > P.max_turn_rad) continue;  // a moving unicycle cannot reverse in one step
+    const Vec2 u(std::cos(dir), std::sin(dir));
+    for (double v : P.speeds_mps) {
+      const Vec2 p = n.p + v * P.step_s * u;
+      if (dominated(p) || structure_.clearance(grid_, p) < clearance ||
+          structure_.clearance(grid_, 0.5 * (n.p + p)) < clearance)
+        continue;
+      const double c = stepCost(n.p, p, n.layer, dir);
+      if (c < 0.0) continue;
+      const double retreat = std::max(0.0, to_go(p) - to_go(n.p));
+      push(i, p, dir, v,
+           c + P.turn_cost_per_rad * turn + P.retreat_cost_per_m * retreat + P.distance_cost_per_m * v * P.step_s,
+           to_go);
+    }
+  }
+}
+
+CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double speed_mps,
+                             const std::vector<PersonState>& people, const DistanceToGo& to_go,
+                             const Deadline& deadline) {
+  const Stopwatch watch;
+  const int layers = prepare(start_M, people);
+  double h0 = params_.heuristic_weight * to_go(start_M) / v_top_;
   if (!std::isfinite(h0)) h0 = 0.0;
   nodes_.push_back({start_M, 0.0, h0, heading_rad, static_cast<float>(speed_mps), 0, -1});
   open_.push_back(0);
+  const auto cmp = [this](int a, int b) { return worse(a, b); };
   int result = -1, best = 0, expansions = 0;
   while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), worse);
+    std::pop_heap(open_.begin(), open_.end(), cmp);
     const int i = open_.back();
     open_.pop_back();
-    const Node n = nodes_[static_cast<std::size_t>(i)];
+    const Node& n = nodes_[static_cast<std::size_t>(i)];
     if (n.layer > 0 && best_g_[static_cast<std::size_t>(slot(n.p, n.layer))] < n.g) continue;  // stale
     const Node& b = nodes_[static_cast<std::size_t>(best)];
     if (n.layer > b.layer || (n.layer == b.layer && n.f < b.f)) best = i;
@@ -167,67 +232,19 @@ CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double spe
       result = i;
       break;
     }
-    if (expansions >= P.max_expansions || deadline.expired()) break;
+    if (expansions >= params_.max_expansions || deadline.expired()) break;
     ++expansions;
-    auto push = [&](const Vec2& p, double heading, double speed, double extra) {
-      const int s = slot(p, n.layer + 1);
-      if (s < 0) return;
-      const double g = n.g + P.step_s + extra;
-      const auto si = static_cast<std::size_t>(s);
-      if (stamp_[si] == generation_ && best_g_[si] <= g) return;
-      const double h = heuristic(p);
-      if (!std::isfinite(h)) return;
-      stamp_[si] = generation_;
-      best_g_[si] = g;
-      nodes_.push_back({p, g, g + h, heading, static_cast<float>(speed), n.layer + 1, i});
-      open_.push_back(static_cast<int>(nodes_.size()) - 1);
-      std::push_heap(open_.begin(), open_.end(), worse);
-    };
-    // People who can matter to any step out of this node (their regions reach its children).
-    near_.clear();
-    {
-      const double reach = reach_m_ + max_step_m;
-      for (std::size_t j = 0; j < np; ++j) {
-        const Vec2& h0 = predicted_[static_cast<std::size_t>(n.layer * kSubsteps) * np + j];
-        const Vec2& h1 = predicted_[static_cast<std::size_t>((n.layer + 1) * kSubsteps) * np + j];
-        const double r = reach + 0.5 * (h1 - h0).norm();
-        if ((n.p - 0.5 * (h0 + h1)).squaredNorm() <= r * r) near_.push_back(j);
-      }
-    }
-    // A child whose slot already holds a cheaper node than this one's lower bound needs no cost.
-    const auto dominated = [&](const Vec2& p) {
-      const int s = slot(p, n.layer + 1);
-      return s < 0 || (stamp_[static_cast<std::size_t>(s)] == generation_ &&
-                       best_g_[static_cast<std::size_t>(s)] <= n.g + P.step_s);
-    };
-    // Wait in place.
-    const double wait = dominated(n.p) ? -1.0 : stepCost(n.p, n.p, n.layer, n.heading);
-    if (wait >= 0.0) push(n.p, n.heading, 0.0, wait);
-    for (int k = 0; k < P.headings; ++k) {
-      const double dir = wrapAngle(2.0 * kPi * k / P.headings);
-      const double turn = std::abs(wrapAngle(dir - n.heading));
-      if (n.speed > 0.1 && turn > P.max_turn_rad) continue;  // a moving unicycle cannot reverse in one step
-      const Vec2 u(std::cos(dir), std::sin(dir));
-      for (double v : P.speeds_mps) {
-        const Vec2 p = n.p + v * P.step_s * u;
-        if (dominated(p) || structure_.clearance(grid_, p) < clearance ||
-            structure_.clearance(grid_, 0.5 * (n.p + p)) < clearance)
-          continue;
-        const double c = stepCost(n.p, p, n.layer, dir);
-        if (c < 0.0) continue;
-        const double retreat = std::max(0.0, to_go(p) - to_go(n.p));
-        push(p, dir, v,
-             c + P.turn_cost_per_rad * turn + P.retreat_cost_per_m * retreat + P.distance_cost_per_m * v * P.step_s);
-      }
-    }
+    expand(i, to_go);
   }
+  // The cheapest node at the horizon (or the goal); on a budget or deadline stop, the best of
+  // the deepest layer reached.
   CrowdPlan out;
   const int end = result >= 0 ? result : best;
   out.ok = end > 0;
   out.expansions = expansions;
   for (int i = end; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) {
     out.p_M.push_back(nodes_[static_cast<std::size_t>(i)].p);
-    out.t_s.push_back(nodes_[static_cast<std::size_t>(i)].layer * P.step_s);
+    out.t_s.push_back(nodes_[static_cast<std::size_t>(i)].layer * params_.step_s);
   }
   std::reverse(out.p_M.begin(), out.p_M.end());
   std::reverse(out.t_s.begin(), out.t_s.end());

@@ -23,6 +23,7 @@ struct Near {
   bool moving;
   bool inside0;  ///< the robot is in their personal space already
   double heading;
+  Vec2 local(const Vec2& d) const { return {cos_h * d.x() + sin_h * d.y(), -sin_h * d.x() + cos_h * d.y()}; }
 };
 
 struct Rollout {
@@ -41,125 +42,124 @@ struct Candidate {
   double turn_s;
 };
 
-/// Per-person scratch of one rollout, reused across candidates.
-struct Scratch {
+/// Everything a rollout reads, fixed for one control step; `prev_q`, `entered` and `passed` are
+/// per-person scratch reused across candidates.
+struct RolloutContext {
+  const SafetyParams& P;
+  const RuleSet& rules;
+  const WorldView& view;
+  std::vector<Near> near;
+  double clear0 = 0.0;  ///< clearance at the robot now
+  bool narrow = false;  ///< thesis weights: narrow passage or open space
   std::vector<Vec2> prev_q;
   std::vector<std::uint8_t> entered, passed;
-  void reset(std::size_t n) {
-    prev_q.assign(n, Vec2::Zero());
-    entered.assign(n, 0);
-    passed.assign(n, 0);
-  }
 };
 
-}  // namespace
-
-RobotCommand NavigationController::safetyFilter(const WorldView& view, const RobotCommand& desired,
-                                                const Vec2& carrot_M) const {
-  const SafetyParams& P = params_.safety;
-  const RobotParams& rp = rules_.robot;
-  const ProximityParams& prox = rules_.proximity;
-  const auto& W = rules_.weights;
-  const double moving = rules_.groups.moving_speed_mps;
-  const RobotState& r0 = view.robot;
+std::vector<Near> nearPeople(const WorldView& view, const RuleSet& rules, double activation_gap_m) {
+  const double moving = rules.groups.moving_speed_mps;
   std::vector<Near> near;
   for (std::size_t i = 0; i < view.people.size(); ++i) {
     if (!view.visible[i]) continue;
     const PersonState& h = view.people[i];
-    if ((h.p_M - r0.p_M).norm() - h.radius_m - rp.radius_m > P.activation_gap_m) continue;
+    if ((h.p_M - view.robot.p_M).norm() - h.radius_m - rules.robot.radius_m > activation_gap_m) continue;
     const double hd = h.heading(moving);
-    const Vec2 q = h.toLocal(r0.p_M, moving);
-    const Zone z = prox.zoneOf(q);
+    const Zone z = rules.proximity.zoneOf(h.toLocal(view.robot.p_M, moving));
     near.push_back({h.p_M, h.v_M, h.radius_m, std::cos(hd), std::sin(hd), h.moving(moving),
                     z == Zone::kIntimate || z == Zone::kPersonal, hd});
   }
-  if (near.empty()) return desired;
-  const double wall_limit = 0.9 * rp.radius_m;
-  const double clear0 = view.structure.clearance(view.known_map, r0.p_M);
-  const bool narrow = 2.0 * clear0 < rules_.structure.narrow_width_m;
-  const double w_front = narrow ? W[2] : W[3], w_side = narrow ? W[0] : W[1];
-  const double front_cos = std::cos(deg2rad(45.0));
-  const int steps = std::max(1, static_cast<int>(std::lround(P.horizon_s / P.rollout_dt_s)));
-  Scratch sc;
-  auto rollout = [&](const Candidate& cand, bool check_walls) {
-    Rollout out;
-    sc.reset(near.size());
-    for (std::size_t j = 0; j < near.size(); ++j) {
-      const Vec2 d = r0.p_M - near[j].p;
-      sc.prev_q[j] = {near[j].cos_h * d.x() + near[j].sin_h * d.y(), -near[j].sin_h * d.x() + near[j].cos_h * d.y()};
-    }
-    Vec2 p = r0.p_M;
-    double th = r0.theta_rad, v = r0.v_mps;
-    const double w = std::clamp(cand.c.w_rps, -rp.max_turn_rate_rps, rp.max_turn_rate_rps);
-    const double dv = rp.max_accel_mps2 * P.rollout_dt_s;
-    for (int k = 1; k <= steps; ++k) {
-      const double t = k * P.rollout_dt_s;
-      const double wk = t <= cand.turn_s + 1e-9 ? w : 0.0;
-      v += std::clamp(cand.c.v_mps - v, -dv, dv);
-      const double mid = th + 0.5 * wk * P.rollout_dt_s;
-      p += v * P.rollout_dt_s * Vec2(std::cos(mid), std::sin(mid));
-      th += wk * P.rollout_dt_s;
-      const double later = 1.0 - P.entry_discount * t / P.horizon_s;  // nearer events are surer
-      double gap = kInf;
-      const Near* closest = nullptr;
-      for (std::size_t j = 0; j < near.size(); ++j) {
-        const Near& h = near[j];
-        const Vec2 hp = h.p + t * h.v;
-        const Vec2 d = p - hp;
-        const double g = d.norm() - h.radius - rp.radius_m;
-        if (g < gap) {
-          gap = g;
-          closest = &h;
-        }
-        if (!P.social) continue;
-        const Vec2 q(h.cos_h * d.x() + h.sin_h * d.y(), -h.sin_h * d.x() + h.cos_h * d.y());
-        const bool inside = prox.intimate.contains(q) || prox.personal.contains(q);
-        if (inside && h.inside0) {
-          out.social += P.inside_cost_per_s * P.rollout_dt_s;  // already in: get out soon
-        } else if (inside && !sc.entered[j]) {
-          sc.entered[j] = 1;
-          const bool front = q.x() > 0 && q.x() >= front_cos * q.norm();
-          out.social += later * (front ? w_front : w_side);
-        }
-        // A head-on pass or an overtaking on the wrong side (the metrics' rule, spec §10.3 III).
-        const Vec2& pq = sc.prev_q[j];
-        if (h.moving && !sc.passed[j] && (pq.x() > 0) != (q.x() > 0) &&
-            (prox.social.contains(q) || prox.social.contains(pq))) {
-          sc.passed[j] = 1;
-          const EncounterKind kind = classifyEncounter(th, h.heading);
-          if (kind != EncounterKind::kCrossing) {
-            const bool behind = pq.x() < 0;
-            const bool overtaken = !behind && kind == EncounterKind::kOvertaking;
-            const double ideal = overtaken ? -rules_.sideSign() : rules_.sideSign();
-            if ((q.y() >= 0 ? 1.0 : -1.0) != ideal)
-              out.social += P.wrong_side_weight * later * (behind ? (narrow ? W[6] : W[7]) : (narrow ? W[8] : W[9]));
-          }
-        }
-        sc.prev_q[j] = q;
-      }
-      out.min_gap_m = std::min(out.min_gap_m, gap);
-      if (gap < P.contact_gap_m && !std::isfinite(out.collision_s)) {
-        out.collision_s = t;
-        const Vec2 to_person = (closest->p + t * closest->v) - p;
-        const Vec2 vel = v * Vec2(std::cos(th), std::sin(th));
-        out.robot_closing = to_person.norm() > 1e-9 && vel.dot(to_person.normalized()) > P.closing_speed_mps;
-      }
-      if (k == steps) out.end_gap_m = gap;
-      if (check_walls && t <= P.wall_horizon_s + 1e-9) {
-        const double cl = view.structure.clearance(view.known_map, p);
-        if (cl < wall_limit && cl < clear0 - 1e-3) out.hits_wall = true;
-      }
-    }
-    out.end_p = p;
-    return out;
-  };
-  const Candidate tracking{desired, P.horizon_s};
-  const Rollout keep = rollout(tracking, false);
-  if (!std::isfinite(keep.collision_s) && keep.min_gap_m >= P.comfort_gap_m && keep.social <= 0.0) return desired;
+  return near;
+}
 
-  // Candidates: the tracking command, forward speeds × turn rates (held, or turned for a while
-  // then straight: a side step), stop, and backing off.
-  std::vector<Candidate> cands{tracking};
+/// Discomfort of the rollout's robot position p (heading th) at time t for person j: a first
+/// entry into personal space, time inside for someone already close, a wrong-side pass.
+double socialCost(RolloutContext& x, std::size_t j, const Vec2& p, double th, double t) {
+  const SafetyParams& P = x.P;
+  const ProximityParams& prox = x.rules.proximity;
+  const auto& W = x.rules.weights;
+  const Near& h = x.near[j];
+  const double later = 1.0 - P.entry_discount * t / P.horizon_s;  // nearer events are surer
+  const Vec2 q = h.local(p - (h.p + t * h.v));
+  double cost = 0.0;
+  const bool inside = prox.intimate.contains(q) || prox.personal.contains(q);
+  if (inside && h.inside0) {
+    cost += P.inside_cost_per_s * P.rollout_dt_s;  // already in: get out soon
+  } else if (inside && !x.entered[j]) {
+    x.entered[j] = 1;
+    const bool front = q.x() > 0 && q.x() >= std::cos(deg2rad(45.0)) * q.norm();
+    cost += later * (front ? (x.narrow ? W[2] : W[3]) : (x.narrow ? W[0] : W[1]));
+  }
+  // A head-on pass or an overtaking on the wrong side (the metrics' rule, spec §10.3 III).
+  const Vec2& pq = x.prev_q[j];
+  if (h.moving && !x.passed[j] && (pq.x() > 0) != (q.x() > 0) &&
+      (prox.social.contains(q) || prox.social.contains(pq))) {
+    x.passed[j] = 1;
+    const EncounterKind kind = classifyEncounter(th, h.heading);
+    if (kind != EncounterKind::kCrossing) {
+      const bool behind = pq.x() < 0;
+      const bool overtaken = !behind && kind == EncounterKind::kOvertaking;
+      const double ideal = overtaken ? -x.rules.sideSign() : x.rules.sideSign();
+      if ((q.y() >= 0 ? 1.0 : -1.0) != ideal)
+        cost += P.wrong_side_weight * later * (behind ? (x.narrow ? W[6] : W[7]) : (x.narrow ? W[8] : W[9]));
+    }
+  }
+  x.prev_q[j] = q;
+  return cost;
+}
+
+/// Rolls a candidate out for SafetyParams::horizon_s (accelerations limited).
+Rollout rollOut(RolloutContext& x, const Candidate& cand, bool check_walls) {
+  const SafetyParams& P = x.P;
+  const RobotParams& rp = x.rules.robot;
+  const RobotState& r0 = x.view.robot;
+  Rollout out;
+  const std::size_t n = x.near.size();
+  x.entered.assign(n, 0);
+  x.passed.assign(n, 0);
+  x.prev_q.resize(n);
+  for (std::size_t j = 0; j < n; ++j) x.prev_q[j] = x.near[j].local(r0.p_M - x.near[j].p);
+  Vec2 p = r0.p_M;
+  double th = r0.theta_rad, v = r0.v_mps;
+  const double w = std::clamp(cand.c.w_rps, -rp.max_turn_rate_rps, rp.max_turn_rate_rps);
+  const double dv = rp.max_accel_mps2 * P.rollout_dt_s;
+  const int steps = std::max(1, static_cast<int>(std::lround(P.horizon_s / P.rollout_dt_s)));
+  for (int k = 1; k <= steps; ++k) {
+    const double t = k * P.rollout_dt_s;
+    const double wk = t <= cand.turn_s + 1e-9 ? w : 0.0;
+    v += std::clamp(cand.c.v_mps - v, -dv, dv);
+    const double mid = th + 0.5 * wk * P.rollout_dt_s;
+    p += v * P.rollout_dt_s * Vec2(std::cos(mid), std::sin(mid));
+    th += wk * P.rollout_dt_s;
+    double gap = kInf;
+    const Near* closest = nullptr;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double g = (p - (x.near[j].p + t * x.near[j].v)).norm() - x.near[j].radius - rp.radius_m;
+      if (g < gap) {
+        gap = g;
+        closest = &x.near[j];
+      }
+      if (P.social) out.social += socialCost(x, j, p, th, t);
+    }
+    out.min_gap_m = std::min(out.min_gap_m, gap);
+    if (gap < P.contact_gap_m && !std::isfinite(out.collision_s)) {
+      out.collision_s = t;
+      const Vec2 to_person = (closest->p + t * closest->v) - p;
+      const Vec2 vel = v * Vec2(std::cos(th), std::sin(th));
+      out.robot_closing = to_person.norm() > 1e-9 && vel.dot(to_person.normalized()) > P.closing_speed_mps;
+    }
+    if (k == steps) out.end_gap_m = gap;
+    if (check_walls && t <= P.wall_horizon_s + 1e-9) {
+      const double cl = x.view.structure.clearance(x.view.known_map, p);
+      if (cl < 0.9 * rp.radius_m && cl < x.clear0 - 1e-3) out.hits_wall = true;
+    }
+  }
+  out.end_p = p;
+  return out;
+}
+
+/// The tracking command first, then forward speeds × turn rates (held, or turned for a while then
+/// straight: a side step), stop, and backing off.
+std::vector<Candidate> candidates(const SafetyParams& P, const RobotParams& rp, const RobotCommand& desired) {
+  std::vector<Candidate> cands{{desired, P.horizon_s}};
   const double v_top = rp.max_speed_mps;  // evading may use the full speed
   const double rev = std::min(P.reverse_speed_mps, rp.max_reverse_speed_mps);
   std::vector<double> speeds;
@@ -176,9 +176,26 @@ RobotCommand NavigationController::safetyFilter(const WorldView& view, const Rob
     }
     cands.push_back({{v, desired.w_rps}, P.horizon_s});
   }
+  return cands;
+}
+
+}  // namespace
+
+RobotCommand NavigationController::safetyFilter(const WorldView& view, const RobotCommand& desired,
+                                                const Vec2& carrot_M) const {
+  const SafetyParams& P = params_.safety;
+  RolloutContext x{P, rules_, view, nearPeople(view, rules_, P.activation_gap_m), 0.0, false, {}, {}, {}};
+  if (x.near.empty()) return desired;
+  x.clear0 = view.structure.clearance(view.known_map, view.robot.p_M);
+  x.narrow = 2.0 * x.clear0 < rules_.structure.narrow_width_m;
+  const std::vector<Candidate> cands = candidates(P, rules_.robot, desired);
+  const Rollout keep = rollOut(x, cands[0], false);
+  if (!std::isfinite(keep.collision_s) && keep.min_gap_m >= P.comfort_gap_m && keep.social <= 0.0) return desired;
+
   // Progress lost against the tracking command, towards a point ahead on the path (no reward for
   // going faster than tracking: evasion, not haste).
-  const double keep_progress = (carrot_M - r0.p_M).norm() - (carrot_M - keep.end_p).norm();
+  const Vec2& p0 = view.robot.p_M;
+  const double keep_progress = (carrot_M - p0).norm() - (carrot_M - keep.end_p).norm();
   double best_cost = kInf;
   RobotCommand best = desired;
   // Fallback order: not driving into the person at contact, then the latest contact, then the
@@ -188,7 +205,7 @@ RobotCommand NavigationController::safetyFilter(const WorldView& view, const Rob
   RobotCommand fallback{0.0, 0.0};
   for (std::size_t i = 0; i < cands.size(); ++i) {
     const RobotCommand& c = cands[i].c;
-    const Rollout ro = i == 0 ? keep : rollout(cands[i], true);
+    const Rollout ro = i == 0 ? keep : rollOut(x, cands[i], true);
     if (ro.hits_wall) continue;
     if (std::isfinite(ro.collision_s)) {
       const double tc = std::round(ro.collision_s / P.rollout_dt_s);
@@ -203,7 +220,7 @@ RobotCommand NavigationController::safetyFilter(const WorldView& view, const Rob
       }
       continue;
     }
-    const double lost = keep_progress - ((carrot_M - r0.p_M).norm() - (carrot_M - ro.end_p).norm());
+    const double lost = keep_progress - ((carrot_M - p0).norm() - (carrot_M - ro.end_p).norm());
     const double cost = std::abs(c.v_mps - desired.v_mps) + P.turn_weight * std::abs(c.w_rps - desired.w_rps) +
                         P.gap_weight * std::max(0.0, P.comfort_gap_m - ro.min_gap_m) + ro.social +
                         (P.social ? P.progress_weight * std::max(0.0, lost) : 0.0);

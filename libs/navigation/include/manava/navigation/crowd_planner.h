@@ -82,6 +82,14 @@ class CrowdPlanner {
     bool moving;
     double heading;
   };
+  /// Filters the people, predicts them at every sub-step, resets the slots; returns the layers.
+  int prepare(const Vec2& start_M, const std::vector<PersonState>& people);
+  /// Heap order: larger f is worse; at equal f the shallower layer, then the later node.
+  bool worse(int a, int b) const;
+  /// Adds a child of node `parent` unless its slot holds a node at least as cheap.
+  void push(int parent, const Vec2& p, double heading, double speed, double extra, const DistanceToGo& to_go);
+  /// Children of node i: waiting, and every admissible (direction, speed).
+  void expand(int i, const DistanceToGo& to_go);
   /// People cost of moving from a to b during the step after `layer`; < 0 means a collision.
   double stepCost(const Vec2& a, const Vec2& b, int layer, double heading) const;
   int slot(const Vec2& p, int layer) const;
@@ -94,6 +102,7 @@ class CrowdPlanner {
   std::vector<Person> people_;
   std::vector<Vec2> predicted_;    ///< [sub-step][person] linear predictions
   std::vector<std::size_t> near_;  ///< people that matter to the node being expanded
+  double v_top_ = 1.0;             ///< top speed of the call (heuristic: distance to go at this speed)
   double reach_m_ = 0.0;           ///< farthest any region of a person reaches (plus the robot radius)
   std::vector<Node> nodes_;
   std::vector<int> open_;
