@@ -9,6 +9,7 @@ declare -A allowed=(
   [perspective]="core world"
   [situation]="core world perspective"
   [affordance]="core world perspective situation"
+  [manipulation]="core world perspective situation affordance"
   [navigation]="core"
   [guide]="core navigation"
 )

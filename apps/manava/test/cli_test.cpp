@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "manava/core/file_io.h"
+#include "manava_build_paths.h"  // MANAVA_DATA_DIR and friends (generated)
 
 namespace {
 
@@ -37,7 +38,7 @@ fs::path tempDir(const std::string& name) {
 }
 
 const std::string kScenes = MANAVA_DATA_DIR "/scenes/";
-const std::string kBad = MANAVA_TEST_DIR "/../../libs/world/test/bad_scenes/";
+const std::string kBad = MANAVA_SOURCE_DIR "/libs/world/test/bad_scenes/";
 
 TEST(Cli, VersionAndHelp) {
   const CliRun v = run("--version");

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "manava/core/error.h"
+#include "manava_build_paths.h"  // MANAVA_DATA_DIR and friends (generated)
 
 namespace manava {
 

@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "manava/core/error.h"
+#include "manava_build_paths.h"  // MANAVA_DATA_DIR and friends (generated)
 
 namespace manava::world {
 namespace {

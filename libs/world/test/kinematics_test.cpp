@@ -16,6 +16,7 @@
 
 #include "manava/core/error.h"
 #include "manava/world/agent_model.h"
+#include "manava_build_paths.h"  // MANAVA_DATA_DIR and friends (generated)
 
 namespace manava::world {
 namespace {

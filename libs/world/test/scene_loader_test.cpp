@@ -7,6 +7,7 @@
 
 #include "manava/core/file_io.h"
 #include "test_scenes.h"
+#include "manava_build_paths.h"  // MANAVA_DATA_DIR and friends (generated)
 
 namespace manava::world {
 namespace {
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 /// Every file of the bad-scene corpus starts with "# expect: <message after the file name>" or
 /// "# expect-contains: <part of the message>"; loading it must throw exactly that InputError.
 TEST(BadSceneCorpus, EveryFileFailsWithItsMessage) {
-  const fs::path dir = fs::path(MANAVA_TEST_DIR) / "test" / "bad_scenes";
+  const fs::path dir = fs::path(MANAVA_SOURCE_DIR) / "libs/world/test/bad_scenes";
   int checked = 0;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() != ".yaml") continue;

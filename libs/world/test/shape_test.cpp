@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "manava/core/error.h"
+#include "manava_build_paths.h"  // MANAVA_DATA_DIR and friends (generated)
 
 namespace manava::world {
 namespace {

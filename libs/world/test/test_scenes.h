@@ -4,6 +4,7 @@
 #include <string>
 
 #include "manava/world/scene_loader.h"
+#include "manava_build_paths.h"  // MANAVA_DATA_DIR and friends (generated)
 
 namespace manava::world::testing {
 
