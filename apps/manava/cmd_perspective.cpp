@@ -1,25 +1,128 @@
-// `manava perspective SCENE [--agent ID] [--json] [--export DIR]`: Mightability Analysis of a scene
-// (least efforts per agent and object, map sizes, timings). Keys: docs/perspective.md.
+// `manava perspective SCENE [--agent ID] [--json] [--export DIR] [--stream STATES.jsonl]`:
+// Mightability Analysis of a scene (least efforts per agent and object, map sizes, timings), or a
+// replay of a world-state stream through the incremental update. Keys: docs/perspective.md.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <map>
+#include <tuple>
 
 #include "command.h"
+#include "manava/core/deadline.h"
 #include "manava/perspective/perspective_engine.h"
 #include "manava/perspective/report.h"
 #include "manava/world/scene_loader.h"
+#include "manava/world/world_stream.h"
 
 namespace manava::cli {
 namespace {
+
+/// What changed in a frame, for update(): an agent whose only changes are neck joints turned its
+/// head; any other agent change moves the agent; everything else moved as an entity.
+perspective::SceneChange changeOf(const world::Scene& scene, const world::WorldFrame& f,
+                                  const std::vector<EntityId>& changed) {
+  perspective::SceneChange ch;
+  for (EntityId e : changed) {
+    const world::Entity& ent = scene.entity(e);
+    if (ent.kind != world::EntityKind::Agent) {
+      ch.moved_entities.push_back(e);
+      continue;
+    }
+    const AgentId a = ent.agent;
+    const auto& sem = scene.agent(a).model->semantics;
+    const auto& kin = scene.agent(a).model->kinematics;
+    bool neck_only = !f.poses.count(ent.name) && f.joints.count(ent.name);
+    if (neck_only)
+      for (const auto& [joint, v] : f.joints.at(ent.name)) {
+        const int j = kin.jointIndex(joint);
+        neck_only = neck_only && j >= 0 && (j == sem.neck_pan || j == sem.neck_tilt);
+      }
+    (neck_only ? ch.head_turned : ch.moved_agents).push_back(a);
+  }
+  return ch;
+}
+
+/// Replays `stream` through update(): per frame what changed and the least efforts gained
+/// (lower effort now) and lost (higher), with the update time.
+int replayStream(world::Scene& scene, const std::string& stream, bool json) {
+  const std::vector<world::WorldFrame> frames = world::loadWorldStream(stream);
+  perspective::PerspectiveEngine engine(scene);
+  engine.computeAll();
+  const auto& h = engine.hierarchy();
+  const auto objects = engine.objects();
+  using Key = std::tuple<std::size_t, std::size_t, int>;
+  const auto snapshot = [&] {
+    std::map<Key, perspective::Effort> m;
+    for (const auto& ap : engine.agents())
+      for (EntityId o : objects)
+        for (int ab = 0; ab < 2; ++ab)
+          m[{ap.agent.value(), o.value(), ab}] = engine.leastEffort(ap.agent, o, perspective::Ability(ab)).effort;
+    return m;
+  };
+  auto before = snapshot();
+  nlohmann::json out;
+  out["scene"] = scene.name;
+  out["stream"] = std::filesystem::path(stream).filename().string();
+  out["initial_ms"] = engine.timing().maps_ms;
+  out["frames"] = nlohmann::json::array();
+  if (!json)
+    std::printf("%s: %zu frames, initial computation %.1f ms\n", scene.name.c_str(), frames.size(),
+                engine.timing().maps_ms);
+  for (const world::WorldFrame& f : frames) {
+    const std::vector<EntityId> changed = world::applyFrame(scene, f, stream);
+    Stopwatch sw;
+    engine.update(changeOf(scene, f, changed));
+    const double ms = sw.elapsedMs();
+    const auto after = snapshot();
+    nlohmann::json jf{{"t", f.t}, {"line", f.line}, {"update_ms", ms}};
+    jf["changed"] = nlohmann::json::array();
+    for (EntityId e : changed) jf["changed"].push_back(scene.entity(e).name);
+    jf["gained"] = nlohmann::json::array();
+    jf["lost"] = nlohmann::json::array();
+    for (const auto& [k, to] : after) {
+      const perspective::Effort from = before.at(k);
+      if (from == to) continue;
+      const auto ab = perspective::Ability(std::get<2>(k));
+      jf[to < from ? "gained" : "lost"].push_back({{"agent", scene.agents()[std::get<0>(k)].name},
+                                                   {"object", scene.entities()[std::get<1>(k)].name},
+                                                   {"ability", perspective::abilityName(ab)},
+                                                   {"from", h.name(ab, from)},
+                                                   {"to", h.name(ab, to)}});
+    }
+    if (!json) {
+      std::printf("t %7.2f  %6.2f ms  %zu changed, %zu gained, %zu lost\n", f.t, ms, changed.size(),
+                  jf["gained"].size(), jf["lost"].size());
+      for (const char* kind : {"gained", "lost"})
+        for (const auto& c : jf[kind])
+          std::printf("    %-6s %s %s %s: %s -> %s\n", kind, c["agent"].get<std::string>().c_str(),
+                      c["ability"].get<std::string>().c_str(), c["object"].get<std::string>().c_str(),
+                      c["from"].get<std::string>().c_str(), c["to"].get<std::string>().c_str());
+    }
+    out["frames"].push_back(std::move(jf));
+    before = after;
+  }
+  if (json) std::printf("%s\n", out.dump(2).c_str());
+  return 0;
+}
 
 Runner setupPerspective(CLI::App& sub) {
   auto file = std::make_shared<std::string>();
   auto agent = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   auto export_dir = std::make_shared<std::string>();
+  auto stream = std::make_shared<std::string>();
   sub.add_option("SCENE", *file, "scene YAML")->required();
+  sub.add_option("--stream", *stream,
+                 "replay a world-state stream (JSON Lines) through the incremental update: per frame the least "
+                 "efforts gained / lost and the update time");
   sub.add_option("--agent", *agent, "only this agent id");
   sub.add_flag("--json", *json, "JSON output (stable keys, docs/perspective.md)");
   sub.add_option("--export", *export_dir, "write the Mightability Maps as PLY point clouds into DIR");
   return [=]() {
+    if (!stream->empty()) {
+      world::Scene scene = world::loadScene(*file);
+      return replayStream(scene, *stream, *json);
+    }
     const world::Scene scene = world::loadScene(*file);
     perspective::ReportRequest req;
     if (!agent->empty()) {

@@ -14,3 +14,8 @@ mobile_base: true
 can_stand: false
 gripper: parallel
 upper_torso_links: [torso_lift_link, head_pan_link, head_tilt_link, r_shoulder_pan_link, l_shoulder_pan_link]
+# Rest posture of the bundled scenes: upper arms 75° down, elbows folded 130°, wrists 90°, so the
+# grippers stay about 0.2 m in front of the shoulders (the zero posture holds both arms 1 m
+# straight out, over a table in front, hiding what lies on it from the humans).
+postures:
+  rest: {r_shoulder_lift: 75, r_elbow_flex: -130, r_wrist_flex: -90, l_shoulder_lift: 75, l_elbow_flex: -130, l_wrist_flex: -90}

@@ -12,4 +12,4 @@ agents:
   - {id: romain, type: human, posture: standing, height: 1.80, pose: {xyz: [1.0, 0.2, 0], rpy: [0, 0, 180]}}
   - {id: filip, type: human, posture: standing, height: 1.78, pose: {xyz: [0.0, -0.9, 0], rpy: [0, 0, 90]}}
   - {id: competitor, type: human, posture: standing, height: 1.65, pose: {xyz: [-0.6, 1.0, 0], rpy: [0, 0, -60]}}
-  - {id: pr2, type: robot, model: pr2, pose: {xyz: [-1.1, 0, 0], rpy: [0, 0, 0]}, joints: {torso_lift: 0.1}}
+  - {id: pr2, type: robot, model: pr2, posture: rest, pose: {xyz: [-1.1, 0, 0], rpy: [0, 0, 0]}, joints: {torso_lift: 0.1}}

@@ -11,4 +11,4 @@ objects:
 agents:
   - {id: human_right, type: human, posture: sitting, height: 1.75, pose: {xyz: [0.95, -0.05, 0], rpy: [0, 0, 180]}}
   - {id: human_middle, type: human, posture: sitting, height: 1.70, pose: {xyz: [0.0, 0.85, 0], rpy: [0, 0, -90]}}
-  - {id: pr2, type: robot, model: pr2, pose: {xyz: [-1.0, 0, 0], rpy: [0, 0, 0]}, joints: {torso_lift: 0.1}}
+  - {id: pr2, type: robot, model: pr2, posture: rest, pose: {xyz: [-1.0, 0, 0], rpy: [0, 0, 0]}, joints: {torso_lift: 0.1}}

@@ -9,4 +9,4 @@ objects:
   - {id: toy, type: object, shape: {box: [0.1, 0.1, 0.1]}, pose: {xyz: [-0.6, -0.8, 0.78]}}
 agents:
   - {id: human, type: human, posture: sitting, height: 1.75, pose: {xyz: [1.45, 0.0, 0], rpy: [0, 0, 180]}}
-  - {id: pr2, type: robot, model: pr2, pose: {xyz: [-1.5, 0.4, 0], rpy: [0, 0, 0]}}
+  - {id: pr2, type: robot, model: pr2, posture: rest, pose: {xyz: [-1.5, 0.4, 0], rpy: [0, 0, 0]}}

@@ -12,3 +12,21 @@ manava_test(perspective_scenario_test
   SOURCES test/scenario_test.cpp
   DEPS manava::perspective
   LABELS scenario)
+manava_test(perspective_defects_test
+  SOURCES test/defects_test.cpp
+  DEPS manava::perspective
+  LABELS scenario)
+manava_test(perspective_accuracy_test
+  SOURCES test/accuracy_test.cpp
+  DEPS manava::perspective)
+manava_test(perspective_api_test
+  SOURCES test/api_test.cpp
+  DEPS manava::perspective)
+manava_test(perspective_incremental_test
+  SOURCES test/incremental_test.cpp
+  DEPS manava::perspective
+  LABELS slow)
+manava_test(perspective_defects2_test
+  SOURCES test/defects2_test.cpp
+  DEPS manava::perspective
+  LABELS scenario)

@@ -4,9 +4,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "manava/core/deadline.h"
+#include "manava/perspective/accuracy.h"
 #include "manava/perspective/perspective_engine.h"
 #include "manava/world/scene_loader.h"
 
@@ -31,7 +34,8 @@ std::string scalingScene(double cell, int agents) {
                               {0.0, -0.85, 90}, {0.4, 0.85, -90}, {-0.4, -0.85, 90}, {-0.4, 0.85, -90}};
   for (int i = 0; i < agents; ++i) {
     if (i == 2)
-      s += "  - {id: pr2, type: robot, model: pr2, pose: {xyz: [-1.0, 0, 0], rpy: [0, 0, 0]}, joints: {torso_lift: "
+      s += "  - {id: pr2, type: robot, model: pr2, posture: rest, pose: {xyz: [-1.0, 0, 0], rpy: [0, 0, 0]}, joints: "
+           "{torso_lift: "
            "0.1}}\n";
     else
       s += fmt::format(
@@ -53,6 +57,69 @@ double bestOf(int repeats, F&& f) {
   return best;
 }
 
+/// Per scene, agent and ability: verdict / least-effort mismatches and the worst map agreement.
+nlohmann::json accuracySummary(const nlohmann::json& a) {
+  nlohmann::json s{{"scene", a["scene"]},
+                   {"verdict_mismatches", a["verdict_mismatches"]},
+                   {"least_mismatches", a["least_mismatches"]},
+                   {"min_map_agreement", a["min_map_agreement"]},
+                   {"min_map_iou", a["min_map_iou"]},
+                   {"fast_ms", a["fast_ms"]},
+                   {"reference_ms", a["reference_ms"]}};
+  for (const auto& ag : a["agents"])
+    for (const char* ab : {"see", "reach"}) {
+      const auto& x = ag[ab];
+      double agree = 1.0;
+      for (const auto& v : x["map_agreement"]) agree = std::min(agree, v.get<double>());
+      s["agents"][ag["id"].get<std::string>()][ab] = {{"verdict_mismatches", x["verdict_mismatches"]},
+                                                      {"least_mismatches", x["least_mismatches"]},
+                                                      {"min_map_agreement", agree},
+                                                      {"map_agreement", x["map_agreement"]}};
+    }
+  return s;
+}
+
+nlohmann::json accuracySection(int random_scenes) {
+  nlohmann::json acc;
+  acc["radius_m"] = 3.0;
+  acc["scenes"] = nlohmann::json::array();
+  std::vector<std::filesystem::path> files;
+  for (const auto& f : std::filesystem::directory_iterator(world::defaultScenePath().parent_path()))
+    if (f.path().extension() == ".yaml") files.push_back(f.path());
+  std::sort(files.begin(), files.end());
+  int verdicts = 0, least = 0;
+  double worst = 1.0;
+  for (const auto& f : files) {
+    const nlohmann::json a = perspectiveAccuracy(world::loadScene(f));
+    verdicts += a["verdict_mismatches"].get<int>();
+    least += a["least_mismatches"].get<int>();
+    worst = std::min(worst, a["min_map_agreement"].get<double>());
+    acc["scenes"].push_back(accuracySummary(a));
+  }
+  nlohmann::json rnd{{"scenes", random_scenes}, {"seeds", nlohmann::json::array({1, random_scenes})}};
+  int rv = 0, rl = 0;
+  double rworst = 1.0, rsum = 0, riou = 1.0;
+  for (int seed = 1; seed <= random_scenes; ++seed) {
+    const nlohmann::json a = perspectiveAccuracy(world::parseScene(
+        randomPerspectiveScene(static_cast<std::uint64_t>(seed)), "random", world::defaultScenePath().parent_path()));
+    rv += a["verdict_mismatches"].get<int>();
+    rl += a["least_mismatches"].get<int>();
+    rworst = std::min(rworst, a["min_map_agreement"].get<double>());
+    riou = std::min(riou, a["min_map_iou"].get<double>());
+    rsum += a["min_map_agreement"].get<double>();
+  }
+  rnd["verdict_mismatches"] = rv;
+  rnd["least_mismatches"] = rl;
+  rnd["min_map_agreement"] = rworst;
+  rnd["mean_min_map_agreement"] = random_scenes > 0 ? rsum / random_scenes : 1.0;
+  rnd["min_map_iou"] = riou;
+  acc["random"] = rnd;
+  acc["verdict_mismatches"] = verdicts + rv;
+  acc["least_mismatches"] = least + rl;
+  acc["min_map_agreement"] = std::min(worst, rworst);
+  return acc;
+}
+
 }  // namespace
 
 nlohmann::json runPerspectiveBenchmark(const PerspectiveBenchRequest& req) {
@@ -63,6 +130,20 @@ nlohmann::json runPerspectiveBenchmark(const PerspectiveBenchRequest& req) {
   j["repeats"] = req.repeats;
   const int rep = std::max(1, req.repeats);
   j["grid_ms"] = bestOf(rep, [&] { WorkspaceGrid g(scene); });
+  {
+    // Cold: a fresh engine's first computation (stencils, fans and caches built from nothing).
+    double cold = 1e300, cold_total = 1e300;
+    for (int r = 0; r < rep; ++r) {
+      Stopwatch total;
+      PerspectiveEngine fresh(scene);
+      Stopwatch sw;
+      fresh.computeAll();
+      cold = std::min(cold, sw.elapsedMs());
+      cold_total = std::min(cold_total, total.elapsedMs());
+    }
+    j["cold_ms"] = cold;
+    j["cold_total_ms"] = cold_total;
+  }
   PerspectiveEngine engine(scene);
   j["maps_ms"] = bestOf(rep, [&] { engine.computeAll(); });
   j["states_ms"] = engine.timing().states_ms;
@@ -91,6 +172,8 @@ nlohmann::json runPerspectiveBenchmark(const PerspectiveBenchRequest& req) {
   const double naive = bestOf(1, [&] { engine.computeAll({.naive = true}); });
   j["naive_maps_ms"] = naive;
   j["ratio"] = naive / std::max(1e-9, j["maps_ms"].get<double>());
+  j["reference_ms"] = naive;
+  if (req.accuracy_random_scenes >= 0) j["accuracy"] = accuracySection(req.accuracy_random_scenes);
   if (req.scaling) {
     j["scaling"] = nlohmann::json::array();
     for (double cell : {0.10, 0.05, 0.025})

@@ -86,36 +86,55 @@ std::vector<DisplacementCandidate> PerspectiveEngine::displacement(AgentId agent
       yaw_offsets.push_back(-deg2rad(d));
     }
   const double r_max = arm + torso;
-  // Floor grid over the workspace: blocked where any non-agent entity has cells 5 cm..1.8 m high.
+  // Floor grid over the workspace from the workspace grid's columns: a floor cell is blocked where
+  // a cell 5 cm..1.8 m high is occupied by anything but the agent itself, grown by the agent's
+  // radius (metric, a disc). The agent gets up from what it sits on (a sofa, a chair: an entity it
+  // touches whose footprint holds its base point): within the stand-up clearance of its start that
+  // seat does not block; everything else does (the table it faces stays an obstacle).
   const world::Workspace& ws = scene_.workspace;
   const double fc = params_.floor_cell;
   const int nx = std::max(1, static_cast<int>(std::ceil((ws.max.x() - ws.min.x()) / fc)));
   const int ny = std::max(1, static_cast<int>(std::ceil((ws.max.y() - ws.min.y()) / fc)));
-  std::vector<std::uint8_t> blocked(static_cast<std::size_t>(nx * ny), 0);
-  const int infl = static_cast<int>(std::ceil(params_.agent_radius / fc));
+  std::vector<std::uint8_t> raw(static_cast<std::size_t>(nx * ny), 0), blocked(raw.size(), 0);
   const Vec3 start = agent.X_WB.translation();
-  for (std::size_t e = 0; e < scene_.entities().size(); ++e) {
-    if (EntityId(static_cast<std::uint32_t>(e)) == agent.entity) continue;
-    const Aabb b = scene_.entityAabb(EntityId(static_cast<std::uint32_t>(e)));
-    if (b.empty() || b.max.z() < 0.05 || b.min.z() > 1.8) continue;
-    const int x0 = static_cast<int>(std::floor((b.min.x() - ws.min.x()) / fc)) - infl,
-              x1 = static_cast<int>(std::floor((b.max.x() - ws.min.x()) / fc)) + infl;
-    const int y0 = static_cast<int>(std::floor((b.min.y() - ws.min.y()) / fc)) - infl,
-              y1 = static_cast<int>(std::floor((b.max.y() - ws.min.y()) / fc)) + infl;
-    for (int y = std::max(0, y0); y <= std::min(ny - 1, y1); ++y)
-      for (int x = std::max(0, x0); x <= std::min(nx - 1, x1); ++x) blocked[static_cast<std::size_t>(y * nx + x)] = 1;
+  const auto self_owner = static_cast<std::int32_t>(agent.entity.value());
+  std::vector<bool> seat(scene_.entities().size(), false);
+  for (EntityId c : impl_->collision.agentContacts(scene_, agent_id)) {
+    const Aabb b = scene_.entityAabb(c);
+    if (start.x() >= b.min.x() && start.x() <= b.max.x() && start.y() >= b.min.y() && start.y() <= b.max.y())
+      seat[c.value()] = true;
   }
+  const std::size_t ncell = grid_->cellCount();
+  for (std::size_t c = 0; c < ncell; ++c) {
+    const std::int32_t o = grid_->owner(c);
+    if (o == WorkspaceGrid::kFree || o == self_owner) continue;
+    const Vec3 p = grid_->center(c);
+    if (p.z() < 0.05 || p.z() > 1.8) continue;
+    if (seat[static_cast<std::size_t>(o)] &&
+        std::hypot(p.x() - start.x(), p.y() - start.y()) <= params_.stand_up_clearance)
+      continue;
+    const int x = static_cast<int>(std::floor((p.x() - ws.min.x()) / fc)),
+              y = static_cast<int>(std::floor((p.y() - ws.min.y()) / fc));
+    if (x >= 0 && y >= 0 && x < nx && y < ny) raw[static_cast<std::size_t>(y * nx + x)] = 1;
+  }
+  const int infl = static_cast<int>(std::ceil(params_.agent_radius / fc));
+  const double half_cell = 0.5 * std::max(fc, grid_->cell());
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x) {
+      if (!raw[static_cast<std::size_t>(y * nx + x)]) continue;
+      for (int dy = -infl; dy <= infl; ++dy)
+        for (int dx = -infl; dx <= infl; ++dx) {
+          // Centre-to-centre within the radius plus half a cell: the obstacle may reach the cell's edge.
+          if (std::hypot(dx, dy) * fc > params_.agent_radius + half_cell) continue;
+          const int X = x + dx, Y = y + dy;
+          if (X >= 0 && Y >= 0 && X < nx && Y < ny) blocked[static_cast<std::size_t>(Y * nx + X)] = 1;
+        }
+    }
   const int sx = static_cast<int>(std::floor((start.x() - ws.min.x()) / fc)),
             sy = static_cast<int>(std::floor((start.y() - ws.min.y()) / fc));
-  // The agent gets up from where it is (a sofa, a chair): free its own footprint.
-  const int free_r = static_cast<int>(std::ceil(params_.stand_up_clearance / fc));
-  for (int y = sy - free_r; y <= sy + free_r; ++y)
-    for (int x = sx - free_r; x <= sx + free_r; ++x)
-      if (x >= 0 && y >= 0 && x < nx && y < ny) blocked[static_cast<std::size_t>(y * nx + x)] = 0;
-
-  const std::int32_t self = static_cast<std::int32_t>(agent.entity.value());
-  const Bitset& cells = grid_->cellsOf(object);
-  const std::int32_t obj = static_cast<std::int32_t>(object.value());
+  // Where it sits or stands now is free, whatever the growth says.
+  if (sx >= 0 && sy >= 0 && sx < nx && sy < ny) blocked[static_cast<std::size_t>(sy * nx + sx)] = 0;
+  const detail::ExactContext ectx{scene_, agent_id, params_, impl_->caster, impl_->samples};
   const double step = params_.displacement_step;
   for (double r = params_.displacement_min_radius; r <= r_max + 1e-9; r += step) {
     const int n_arc = std::max(8, static_cast<int>(std::ceil(2 * kPi * r / step)));
@@ -134,25 +153,15 @@ std::vector<DisplacementCandidate> PerspectiveEngine::displacement(AgentId agent
         while (true) {
           world::forwardKinematics(model.kinematics, X_WB, qq, X_WL);
           if (lean > 0 && impl_->collision.agentCollides(scene_, agent_id, X_WL, sem.upper_torso_links)) break;
+          // Exact tests against the shapes (rays to the object's samples, full field of view).
           if (ability == Ability::kReach) {
             for (const world::Arm& arm_s : sem.arms) {
               const Vec3 sh = X_WL[static_cast<std::size_t>(arm_s.shoulder_link)].translation();
-              const double rr = arm_s.reach_length * params_.reach_scale;
-              cells.forEach([&](std::size_t c) {
-                if (ok || (grid_->center(c) - sh).norm() > rr) return;
-                if (detail::segmentFree(*grid_, sh, c, self, obj)) ok = true;
-              });
+              if (detail::reachesAnySample(ectx, sh, arm_s.reach_length * params_.reach_scale, object)) ok = true;
               if (ok) break;
             }
           } else {
-            const Pose X_WE = X_WL[static_cast<std::size_t>(sem.eye_link)] * sem.X_LE;
-            cells.forEach([&](std::size_t c) {
-              if (ok) return;
-              const Vec3 v = X_WE.linear().transpose() * (grid_->center(c) - X_WE.translation());
-              if (v.norm() > params_.max_view_distance || v.x() <= 0) return;
-              if (std::abs(std::atan2(v.y(), v.x())) > 0.5 * sem.fov_h) return;
-              if (detail::segmentFree(*grid_, X_WE.translation(), c, self, obj)) ok = true;
-            });
+            ok = detail::seesAnySample(ectx, X_WL[static_cast<std::size_t>(sem.eye_link)] * sem.X_LE, object);
           }
           if (ok || sem.torso_lean < 0) break;
           const int qi = model.kinematics.joints[static_cast<std::size_t>(sem.torso_lean)].q_index;
@@ -164,7 +173,13 @@ std::vector<DisplacementCandidate> PerspectiveEngine::displacement(AgentId agent
         if (!ok) continue;
         const int gx = static_cast<int>(std::floor((base.x() - ws.min.x()) / fc)),
                   gy = static_cast<int>(std::floor((base.y() - ws.min.y()) / fc));
+        // The full-body check at the goal passed: its floor cell is free whatever the growth says.
+        if (gx < 0 || gy < 0 || gx >= nx || gy >= ny) continue;
+        const std::size_t gi = static_cast<std::size_t>(gy * nx + gx);
+        const std::uint8_t was = blocked[gi];
+        blocked[gi] = 0;
         const double path = floorPath(blocked, nx, ny, sx, sy, gx, gy, fc);
+        blocked[gi] = was;
         if (!std::isfinite(path)) continue;
         out.push_back({X_WB, path, lean, standing});
         break;  // the first heading that works at this position

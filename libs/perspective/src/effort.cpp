@@ -53,10 +53,11 @@ EffortHierarchy loadEffortHierarchy(const std::filesystem::path& file) {
     for (std::size_t k = 0; k < acts.size(); ++k) spec.actions.push_back(acts[k].asString());
     spec.standing = s.at("posture").asEnum({"current", "standing"}) == "standing";
     if (auto head = s.find("head")) {
-      const std::string v = head->asEnum({"current", "straight", "left", "right"});
+      const std::string v = head->asEnum({"current", "straight", "left", "right", "up"});
       spec.head = v == "current"    ? HeadAction::kCurrent
                   : v == "straight" ? HeadAction::kStraight
                   : v == "left"     ? HeadAction::kLeft
+                  : v == "up"       ? HeadAction::kUp
                                     : HeadAction::kRight;
     }
     const std::string t = s.at("torso").asEnum({"current", "left", "right"});

@@ -130,24 +130,26 @@ void finishAgent(const world::Scene& scene, const WorkspaceGrid& grid, const Per
         lr.effort = Effort::kNone;
         lr.state = "in_hand";
         lr.hand = static_cast<int>(h);
+        lr.hands = {lr.hand};
       }
     }
     for (std::size_t k = 0; k < ap.reach_states.size() && lr.state.empty(); ++k) {
       const VirtualState& vs = ap.states[static_cast<std::size_t>(ap.reach_states[k])];
-      int best = -1, best_cells = 0;
+      std::vector<std::pair<double, int>> reaching;
       for (std::size_t h = 0; h < arms; ++h) {
         const ObjectReach& orr = ap.reach[k].objects[h][e];
-        if (orr.status == ReachStatus::kReachable && orr.reachable_cells > best_cells) {
-          best = static_cast<int>(h);
-          best_cells = orr.reachable_cells;
-        }
+        if (orr.status == ReachStatus::kReachable) reaching.emplace_back(orr.distance, static_cast<int>(h));
         if (orr.status == ReachStatus::kObstructed && lr.blockers.empty()) lr.blockers = orr.obstructors;
       }
-      if (best >= 0) {
+      if (!reaching.empty()) {
+        // Every hand that reaches at this effort, the nearest first (ties: model order).
+        std::stable_sort(reaching.begin(), reaching.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
         lr.effort = vs.spec->level;
         lr.actions = vs.spec->actions;
         lr.state = vs.spec->code;
-        lr.hand = best;
+        for (const auto& [d, h] : reaching) lr.hands.push_back(h);
+        lr.hand = lr.hands.front();
       }
     }
   }
@@ -164,11 +166,34 @@ void PerspectiveEngine::recomputeReach(std::size_t i, bool naive) {
   const detail::ReachContext ctx{*grid_, scene_, ap.agent, impl_->stencils[i], impl_->entity_cells};
   for (std::size_t k = 0; k < ap.reach_states.size(); ++k) {
     const VirtualState& vs = ap.states[static_cast<std::size_t>(ap.reach_states[k])];
-    if (naive)
-      detail::naiveReach(*grid_, scene_, ap.agent, vs, impl_->stencils[i], ap.reach[k]);
-    else
+    if (naive) {
+      const detail::ExactContext ectx{scene_, ap.agent, params_, impl_->caster, impl_->samples};
+      ReachResult& r = ap.reach[k];
+      detail::exactReachMap(ectx, *grid_, vs, r);
+      r.objects.assign(r.reachable.size(), std::vector<ObjectReach>(scene_.entities().size()));
+      for (std::size_t h = 0; h < r.reachable.size(); ++h)
+        for (std::size_t e = 0; e < scene_.entities().size(); ++e)
+          r.objects[h][e].reachable_cells = static_cast<int>(impl_->entity_cells[e].countAnd(r.reachable[h]));
+    } else
       detail::computeReach(ctx, vs, k, cache, ap.reach[k]);
   }
+  refreshReachObjects(i);
+}
+
+void PerspectiveEngine::refreshSeeObjects(std::size_t i) {
+  AgentPerspective& ap = agents_[i];
+  const detail::ExactContext ctx{scene_, ap.agent, params_, impl_->caster, impl_->samples};
+  for (std::size_t k = 0; k < ap.see_states.size(); ++k)
+    detail::exactSeeObjects(ctx, ap.states[static_cast<std::size_t>(ap.see_states[k])], ap.see[k]);
+}
+
+void PerspectiveEngine::refreshReachObjects(std::size_t i) {
+  AgentPerspective& ap = agents_[i];
+  const detail::ExactContext ctx{scene_, ap.agent, params_, impl_->caster, impl_->samples};
+  detail::ExactReachCache& cache = impl_->exact_reach[i];
+  cache.clear();
+  for (std::size_t k = 0; k < ap.reach_states.size(); ++k)
+    detail::exactReachObjects(ctx, ap.states[static_cast<std::size_t>(ap.reach_states[k])], cache, ap.reach[k]);
 }
 
 void PerspectiveEngine::recomputeSee(std::size_t i, bool naive) {
@@ -180,7 +205,14 @@ void PerspectiveEngine::recomputeSee(std::size_t i, bool naive) {
   const detail::SeeContext ctx{*grid_, scene_, ap.agent, params_, impl_->entity_cells};
   detail::SeeFans& fans = impl_->see_fans[i];
   if (naive) {
-    detail::naiveSeeAll(ctx, ap.states, ap.see_states, see);
+    const detail::ExactContext ectx{scene_, ap.agent, params_, impl_->caster, impl_->samples};
+    for (int w : ap.see_states) {
+      SeeResult& r = see[static_cast<std::size_t>(w)];
+      detail::exactSeeMap(ectx, *grid_, ap.states[static_cast<std::size_t>(w)], r);
+      r.objects.assign(scene_.entities().size(), ObjectSee{});
+      for (std::size_t e = 0; e < scene_.entities().size(); ++e)
+        r.objects[e].visible_cells = static_cast<int>(impl_->entity_cells[e].countAnd(r.visible));
+    }
     fans.valid = false;
   } else {
     detail::computeSee(ctx, ap.states, ap.see_states, see, impl_->see_scratch, fans);
@@ -188,6 +220,7 @@ void PerspectiveEngine::recomputeSee(std::size_t i, bool naive) {
   ap.see.resize(ap.see_states.size());
   for (std::size_t k = 0; k < ap.see_states.size(); ++k)
     ap.see[k] = std::move(see[static_cast<std::size_t>(ap.see_states[k])]);
+  refreshSeeObjects(i);
 }
 
 void PerspectiveEngine::recomputeAgent(std::size_t i, std::vector<VirtualState> states, bool naive) {
@@ -211,8 +244,10 @@ void PerspectiveEngine::computeAll(const ComputeRequest& req) {
     const EntityId eid(static_cast<std::uint32_t>(e));
     impl_->entity_boxes.push_back(scene_.entityAabb(eid));
     impl_->entity_cells[e].build(grid_->cellsOf(eid));
+    impl_->samples.build(scene_, eid);
   }
   impl_->reach_cache.resize(agents_.size());
+  impl_->exact_reach.resize(agents_.size());
   impl_->see_fans.resize(agents_.size());
   impl_->swept.resize(agents_.size());
   for (std::size_t i = 0; i < agents_.size(); ++i) {
@@ -223,7 +258,7 @@ void PerspectiveEngine::computeAll(const ComputeRequest& req) {
     states_ms += st.elapsedMs();
     recomputeAgent(i, std::move(states), req.naive);
   }
-  union_cache_.clear();
+  union_of_.clear();
   timing_.states_ms = states_ms;
   timing_.maps_ms = total.elapsedMs();
   timing_.total_ms = timing_.grid_ms + timing_.maps_ms;
@@ -252,6 +287,8 @@ void PerspectiveEngine::update(const SceneChange& change) {
     moved_boxes.push_back(impl_->entity_boxes[e.value()]);
     touched |= grid_->updateEntity(scene_, e);
     impl_->collision.updateEntity(scene_, e);
+    impl_->caster.updateEntity(scene_, e);
+    impl_->samples.build(scene_, e);
     impl_->entity_boxes[e.value()] = scene_.entityAabb(e);
     impl_->entity_cells[e.value()].build(grid_->cellsOf(e));
     moved_boxes.push_back(impl_->entity_boxes[e.value()]);
@@ -299,7 +336,15 @@ void PerspectiveEngine::update(const SceneChange& change) {
         continue;
       }
     }
-    if (touched_cells.empty()) continue;
+    if (touched_cells.empty()) {
+      // Nothing changed cells, but shapes moved: the exact object verdicts may change.
+      if (!moved.empty()) {
+        refreshSeeObjects(i);
+        refreshReachObjects(i);
+        finishAgent(scene_, *grid_, params_, ap, false);
+      }
+      continue;
+    }
     // See: only rays crossing the changed cells.
     detail::SeeFans& fans = impl_->see_fans[i];
     // Cells the agent shares with a moved entity change whether its own rays skip them: recompute.
@@ -331,10 +376,13 @@ void PerspectiveEngine::update(const SceneChange& change) {
       recomputeReach(i, false);
       bits_changed = true;
     }
+    // Object verdicts are exact (rays against the shapes): recomputed for every state.
+    if (see_ok) refreshSeeObjects(i);
+    if (impl_->reach_cache[i].valid) refreshReachObjects(i);
     // Maps are unions of state bits: rebuilt only when some bit changed; least efforts always.
     finishAgent(scene_, *grid_, params_, ap, bits_changed);
   }
-  union_cache_.clear();
+  union_of_.clear();
   timing_.maps_ms = total.elapsedMs();
 }
 
@@ -344,11 +392,19 @@ const Bitset& PerspectiveEngine::map(AgentId agent, Ability ability, Effort effo
   if (ability == Ability::kSee) return ap.see_maps[static_cast<std::size_t>(L)];
   const auto& per_hand = ap.reach_maps[static_cast<std::size_t>(L)];
   if (hand >= 0) return per_hand.at(static_cast<std::size_t>(hand));
-  Bitset u(grid_->cellCount());
-  for (const Bitset& b : per_hand) u |= b;
-  union_cache_.push_back(std::move(u));
-  return union_cache_.back();
+  // Any hand: one union per (agent, level), made on first use and kept until the next change.
+  return unionOf(agent.value() * 1024 + static_cast<std::size_t>(L), per_hand);
 }
+
+const Bitset& PerspectiveEngine::unionOf(std::size_t key, const std::vector<Bitset>& parts) const {
+  auto it = union_of_.find(key);
+  if (it != union_of_.end()) return it->second;
+  Bitset u(grid_->cellCount());
+  for (const Bitset& b : parts) u |= b;
+  return union_of_.emplace(key, std::move(u)).first->second;
+}
+
+std::size_t PerspectiveEngine::cachedUnionCount() const { return union_of_.size(); }
 
 const Bitset* PerspectiveEngine::stateMap(AgentId agent, Ability ability, const std::string& code, int hand) const {
   const AgentPerspective& ap = agents_.at(agent.value());
@@ -357,10 +413,7 @@ const Bitset* PerspectiveEngine::stateMap(AgentId agent, Ability ability, const 
     if (ap.states[static_cast<std::size_t>(idx[k])].spec->code != code) continue;
     if (ability == Ability::kSee) return &ap.see[k].visible;
     if (hand >= 0) return &ap.reach[k].reachable.at(static_cast<std::size_t>(hand));
-    Bitset u(grid_->cellCount());
-    for (const Bitset& b : ap.reach[k].reachable) u |= b;
-    union_cache_.push_back(std::move(u));
-    return &union_cache_.back();
+    return &unionOf(agent.value() * 1024 + kMapLevels + k, ap.reach[k].reachable);
   }
   return nullptr;
 }

@@ -2,11 +2,13 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
 #include "manava/perspective/perspective_engine.h"
 #include "manava/world/collision.h"
+#include "manava/world/raycast.h"
 
 namespace manava::perspective::detail {
 
@@ -150,6 +152,7 @@ struct SeeFan {
   std::vector<std::uint32_t> vis_steps;
   std::vector<RayRecord> rec;
   std::vector<std::vector<std::uint8_t>> count;  ///< [member][cell]
+  std::vector<Mat3> R_MW;                        ///< [member]: world -> member eye frame
   /// [member]: cells [first, second) outside which count is zero (whole z-layers of the grid), so
   /// the next computation clears and reads only these.
   std::vector<std::pair<std::size_t, std::size_t>> dirty;
@@ -213,13 +216,68 @@ void composeReach(const ReachContext& ctx, const ReachCache& cache, const std::v
 bool segmentFree(const WorkspaceGrid& grid, const Vec3& p, std::size_t target, std::int32_t self,
                  std::int32_t target_owner);
 
+/// Points on every entity's surface, just inside it: the targets of the exact object tests.
+struct ObjectSamples {
+  std::vector<std::vector<Vec3>> pts;  ///< [entity], world frame
+  void build(const world::Scene& scene, EntityId e);
+};
+
+/// What the exact object tests read.
+struct ExactContext {
+  const world::Scene& scene;
+  AgentId agent;
+  const PerspectiveParams& params;
+  const world::RayCaster& caster;
+  const ObjectSamples& samples;
+};
+
+/// Whether direction v (eye frame, +x forward) lies in a field of view of half angles h, v.
+bool inFieldOfView(const Vec3& v_E, double half_h, double half_v);
+
+/// Whether an eye at X_WE sees a sample of `target` (full field of view, view distance), and
+/// whether a shoulder reaches one within `radius` by a free straight segment (displacement).
+bool seesAnySample(const ExactContext& ctx, const Pose& X_WE, EntityId target);
+bool reachesAnySample(const ExactContext& ctx, const Vec3& shoulder, double radius, EntityId target);
+
+/// Object verdicts of one see-state by rays aimed at the objects' samples (status, score,
+/// occluders nearest first); visible_cells and fov_fraction are left as they are.
+void exactSeeObjects(const ExactContext& ctx, const VirtualState& s, SeeResult& r);
+
+/// The exact reference of one see-state's place map (a ray per cell centre in the field of view).
+void exactSeeMap(const ExactContext& ctx, const WorkspaceGrid& grid, const VirtualState& s, SeeResult& r);
+/// The exact reference of one reach-state's place maps (a segment per cell and swept shoulder).
+void exactReachMap(const ExactContext& ctx, const WorkspaceGrid& grid, const VirtualState& s, ReachResult& out);
+
+/// What one shoulder point reaches of one entity: the nearest free sample, or the blockers.
+struct PointReach {
+  bool done = false, blocked = false;
+  float free_dist = std::numeric_limits<float>::infinity();
+  std::vector<std::pair<std::int32_t, float>> blockers;  ///< entity, distance of its first hit
+};
+/// Per (hand, exact shoulder point) and entity, shared between the reach states of one agent.
+struct ExactReachCache {
+  std::unordered_map<std::uint64_t, std::size_t> index;
+  std::vector<std::vector<PointReach>> points;
+  std::vector<std::pair<double, const Vec3*>> cand;
+  void clear() {
+    index.clear();
+    points.clear();
+  }
+  const PointReach& get(const ExactContext& ctx, std::size_t hand, const Vec3& shoulder, std::size_t e);
+};
+/// Object verdicts of one reach-state for every hand by straight segments to the samples.
+void exactReachObjects(const ExactContext& ctx, const VirtualState& s, ExactReachCache& cache, ReachResult& out);
+
 }  // namespace manava::perspective::detail
 
 namespace manava::perspective {
 /// Engine internals: collision world, reach stencils, scratch buffers.
 struct PerspectiveEngine::Impl {
-  explicit Impl(const world::Scene& s) : collision(s) {}
+  explicit Impl(const world::Scene& s) : collision(s), caster(s) {}
   world::CollisionWorld collision;
+  world::RayCaster caster;                                  ///< exact object tests
+  detail::ObjectSamples samples;                            ///< [entity]: surface points
+  std::vector<detail::ExactReachCache> exact_reach;         ///< [agent]
   std::vector<std::vector<detail::ReachStencil>> stencils;  ///< [agent][arm]
   std::vector<detail::ReachCache> reach_cache;              ///< [agent]
   std::vector<detail::SparseCells> entity_cells;            ///< [entity]: grid.cellsOf

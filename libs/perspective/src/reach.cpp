@@ -139,6 +139,8 @@ bool segmentFree(const WorkspaceGrid& grid, const Vec3& p, std::size_t target, s
 
 namespace {
 
+constexpr bool kChainObstructors = false;
+
 /// Per-object status and obstructors of one hand from its final bitsets; `obstructorsOf(e, slots)`
 /// fills the nearest distance of every obstructor of object e.
 template <class Obstructors>
@@ -156,7 +158,9 @@ void finishHand(const ReachContext& ctx, std::size_t h, ReachResult& out, const 
     r.status = r.reachable_cells > 0 ? ReachStatus::kReachable
                : obstructed          ? ReachStatus::kObstructed
                                      : ReachStatus::kUnreachable;
-    if (r.status != ReachStatus::kObstructed) continue;
+    // Obstructors come from the exact segments (exactReachObjects); the grid chains only serve
+    // callers that ask for them.
+    if (r.status != ReachStatus::kObstructed || !kChainObstructors) continue;
     std::fill(slots.begin(), slots.end(), std::numeric_limits<float>::infinity());
     obstructorsOf(e, slots);
     std::vector<std::pair<float, std::uint32_t>> list;
@@ -293,7 +297,9 @@ void rewalk(const ReachContext& ctx, ReachWalk& w, ReachCache& cache) {
       // the chain keeps the first blocker).
       ps[i] = b != free_v ? b : own;
       const Bitset::Word m = Bitset::Word{1} << (bit & 63);
-      if (b == free_v || b == own)
+      // Reached: nothing occupied before it on the line (the first occupied cell itself is
+      // reached, what lies behind it is not, the same rule as seeing and the exact reference).
+      if (b == free_v)
         rwl[bit >> 6] |= m;
       else
         owl[bit >> 6] |= m;
@@ -425,8 +431,7 @@ bool updateReach(const ReachContext& ctx, const std::vector<std::size_t>& touche
         const std::int32_t qo = ownAt(w.o[0] + qe.dx, w.o[1] + qe.dy, w.o[2] + qe.dz);
         if (qo != kFree) b = qo;
       }
-      const std::int32_t own = ownAt(x, y, z);
-      const bool reach = b == kFree || (own != kFree && b == own);
+      const bool reach = b == kFree;
       const std::size_t c = grid.index(x, y, z);
       const std::size_t bit = c - w.lo * 64;
       const Bitset::Word m = Bitset::Word{1} << (bit & 63);

@@ -94,9 +94,12 @@ nlohmann::json perspectiveJson(const PerspectiveEngine& engine, const ReportRequ
           {"effort", h.name(Ability::kReach, re.effort)},
           {"hand", re.hand >= 0 ? nlohmann::json(agent.model->semantics.arms[static_cast<std::size_t>(re.hand)].side)
                                 : nlohmann::json(nullptr)},
+          {"hands", nlohmann::json::array()},
           {"actions", re.actions},
           {"state", re.state},
           {"obstructors", names(scene, re.blockers)}};
+      for (int hi : re.hands)
+        jo["reach"]["hands"].push_back(agent.model->semantics.arms[static_cast<std::size_t>(hi)].side);
       for (auto* le : {&se, &re})
         if (le->displaced_base) {
           const Vec3 p = le->displaced_base->translation();

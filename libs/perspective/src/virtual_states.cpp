@@ -1,6 +1,7 @@
 // Virtual-state enumeration (thesis §4.5.1, Fig. 4.7): head turns to the neck limits, torso turns
 // and leans in steps until the upper torso touches the environment or a joint limit, and the
 // standing versions of each, skipping what the agent's kinematics cannot do.
+#include <algorithm>
 #include <cmath>
 
 #include "engine_internal.h"
@@ -73,6 +74,21 @@ std::vector<VirtualState> enumerateStates(const world::Scene& scene, AgentId id,
   if (q_stand && sw.collides(*q_stand)) q_stand.reset();
 
   const int yaw_q = sw.qi(sem.torso_yaw), lean_q = sw.qi(sem.torso_lean);
+  // A contact the lean or turn may ignore is one behind the torso (a backrest, the seat): leaning
+  // back one step still touches it. A table touching the torso or arms in front is cleared by
+  // leaning back, so it stops a forward lean or a turn like any new contact (Fig. 4.11: the closer
+  // to the edge, the less the lean).
+  if (lean_q >= 0 && !current_contacts.empty()) {
+    Eigen::VectorXd q_back = q_cur;
+    q_back[lean_q] -= params.lean_step_rad;
+    std::vector<Pose> X_back;
+    world::forwardKinematics(model.kinematics, agent.X_WB, q_back, X_back);
+    const std::vector<EntityId> back =
+        collision.agentContacts(scene, id, X_back, sem.upper_torso_links, world::CollisionRequest{{}, true});
+    sw.req.ignore.clear();
+    for (EntityId e : current_contacts)
+      if (std::find(back.begin(), back.end(), e) != back.end()) sw.req.ignore.push_back(e);
+  }
   const int pan_q = sw.qi(sem.neck_pan), tilt_q = sw.qi(sem.neck_tilt);
 
   /// Steps the torso yaw from its value in q towards `dir` until collision/limit; returns the steps.
@@ -110,6 +126,7 @@ std::vector<VirtualState> enumerateStates(const world::Scene& scene, AgentId id,
     if (spec.torso != TorsoTurn::kCurrent && yaw_q < 0) continue;
     if (spec.lean && lean_q < 0) continue;
     if (spec.ability == Ability::kSee && spec.head != HeadAction::kCurrent && pan_q < 0 && tilt_q < 0) continue;
+    if (spec.head == HeadAction::kUp && tilt_q < 0) continue;
     if (spec.ability == Ability::kReach && sem.arms.empty()) continue;
     VirtualState vs;
     vs.spec = &spec;
@@ -135,9 +152,13 @@ std::vector<VirtualState> enumerateStates(const world::Scene& scene, AgentId id,
       const double lean = lean_q >= 0 ? q[lean_q] : 0.0;
       const auto clampJ = [&](int joint, double v) { return std::clamp(v, sw.lower(joint), sw.upper(joint)); };
       if (spec.head != HeadAction::kCurrent) {
-        if (tilt_q >= 0) q[tilt_q] = clampJ(sem.neck_tilt, params.straight_head_tilt_rad - (spec.lean ? lean : 0.0));
+        // Tilt + is down: up is the lower limit of the neck tilt.
+        if (tilt_q >= 0)
+          q[tilt_q] = spec.head == HeadAction::kUp
+                          ? sw.lower(sem.neck_tilt)
+                          : clampJ(sem.neck_tilt, params.straight_head_tilt_rad - (spec.lean ? lean : 0.0));
         if (pan_q >= 0) {
-          if (spec.head == HeadAction::kStraight) q[pan_q] = clampJ(sem.neck_pan, 0.0);
+          if (spec.head == HeadAction::kStraight || spec.head == HeadAction::kUp) q[pan_q] = clampJ(sem.neck_pan, 0.0);
           if (spec.head == HeadAction::kLeft) q[pan_q] = sw.upper(sem.neck_pan);
           if (spec.head == HeadAction::kRight) q[pan_q] = sw.lower(sem.neck_pan);
         }

@@ -170,6 +170,36 @@ void visibleFromCounts(const std::uint8_t* cnt, std::size_t n, std::size_t lo, s
 
 }  // namespace
 
+namespace {
+
+/// Whether a cell's centre lies inside one member's field of view and view distance.
+struct ViewTest {
+  const WorkspaceGrid& grid;
+  Vec3 eye;
+  Mat3 R_MW;
+  double half_h, half_v, tan_h, tan_v, max_d;
+  bool operator()(std::size_t c) const {
+    const Vec3 v = grid.center(c) - eye;
+    if (v.squaredNorm() > max_d * max_d) return false;
+    return inFov(R_MW * v, half_h, half_v, tan_h, tan_v);
+  }
+};
+
+/// Clears the bits of `b` whose cell centre is out of view.
+void keepInView(Bitset& b, const ViewTest& in_view) {
+  auto& w = b.words();
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    Bitset::Word keep = w[k];
+    for (Bitset::Word m = w[k]; m; m &= m - 1) {
+      const int bit = std::countr_zero(m);
+      if (!in_view(k * 64 + static_cast<std::size_t>(bit))) keep &= ~(Bitset::Word{1} << bit);
+    }
+    w[k] = keep;
+  }
+}
+
+}  // namespace
+
 void finishSeeMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, SeeResult& r, SeeScratch& sc) {
   const std::size_t ne = ctx.scene.entities().size();
   sc.through.assign(ne, 0);
@@ -212,6 +242,11 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
   const double tan_h = half_h < 0.5 * kPi ? std::tan(half_h) : 1e300,
                tan_v = half_v < 0.5 * kPi ? std::tan(half_v) : 1e300;
   const double step = params.ray_angle_step > 0 ? params.ray_angle_step : grid.cell() / params.ray_reference_distance;
+  // Rays run one step beyond the field of view so that every cell whose centre lies inside it is
+  // crossed; cells are then kept only when their centre is in view (inView), as in the reference.
+  const double half_h_ray = std::min(0.5 * kPi, half_h + step), half_v_ray = std::min(0.5 * kPi, half_v + step);
+  const double tan_h_ray = half_h_ray < 0.5 * kPi ? std::tan(half_h_ray) : 1e300,
+               tan_v_ray = half_v_ray < 0.5 * kPi ? std::tan(half_v_ray) : 1e300;
   const std::int32_t* owners = grid.owners().data();
   const std::uint8_t* codes = grid.ownerCodes().empty() ? nullptr : grid.ownerCodes().data();
 
@@ -286,6 +321,7 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
       caz[static_cast<std::size_t>(ia)] = std::cos(az);
       saz[static_cast<std::size_t>(ia)] = std::sin(az);
     }
+    fan.R_MW = R_MW;
     fan.dir.clear();
     fan.mask.clear();
     fan.vis_steps.clear();
@@ -306,7 +342,7 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
             R_WG * Vec3(ce * caz[static_cast<std::size_t>(ia)], ce * saz[static_cast<std::size_t>(ia)], se);
         std::uint64_t mask = 0;
         for (std::size_t k = 0; k < m; ++k)
-          if (inFov(R_MW[k] * d_W, half_h, half_v, tan_h, tan_v)) mask |= std::uint64_t{1} << k;
+          if (inFov(R_MW[k] * d_W, half_h_ray, half_v_ray, tan_h_ray, tan_v_ray)) mask |= std::uint64_t{1} << k;
         if (!mask) continue;
         // Owners as bytes when the scene is small (the grid then stays in cache), else as ints.
         const auto march = [&]<class T>(const T* own, T self_c, T free_c, auto decode) {
@@ -421,6 +457,9 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
       fan.dirty[k] = {lo, hi};
       visibleFromCounts(cnt[k], n, lo, hi, r.visible.words().data());
       r.occluded.subtract(r.visible);  // visible wins when rays disagree (ambiguity §7.4)
+      const ViewTest in_view{grid, eye, R_MW[k], half_h, half_v, tan_h, tan_v, params.max_view_distance};
+      keepInView(r.visible, in_view);
+      keepInView(r.occluded, in_view);
       finishSeeMember(ctx, fan, k, r, sc);
     }
   }
@@ -432,6 +471,10 @@ bool updateSee(const SeeContext& ctx, const Aabb& box, SeeFans& fans, SeeScratch
   const std::int32_t self = static_cast<std::int32_t>(ctx.scene.agent(ctx.agent).entity.value());
   const std::int32_t* owners = grid.owners().data();
   const double max_d = ctx.params.max_view_distance;
+  const auto& sem = ctx.scene.agent(ctx.agent).model->semantics;
+  const double half_h = 0.5 * sem.fov_h, half_v = 0.5 * sem.fov_v;
+  const double tan_h = half_h < 0.5 * kPi ? std::tan(half_h) : 1e300,
+               tan_v = half_v < 0.5 * kPi ? std::tan(half_v) : 1e300;
   for (SeeFan& fan : fans.fans) {
     std::uint64_t touched_members = 0;
     for (std::size_t ri = 0; ri < fan.dir.size(); ++ri) {
@@ -454,8 +497,10 @@ bool updateSee(const SeeContext& ctx, const Aabb& box, SeeFans& fans, SeeScratch
             const int k = std::countr_zero(mm);
             std::uint8_t& c = fan.count[static_cast<std::size_t>(k)][idx];
             SeeResult* r = result_of[static_cast<std::size_t>(fan.members[static_cast<std::size_t>(k)])];
+            const bool shown = ViewTest{grid,  fan.eye, fan.R_MW[static_cast<std::size_t>(k)], half_h, half_v, tan_h,
+                                        tan_v, max_d}(idx);
             if (is_vis) {
-              if (c == 0) {
+              if (c == 0 && shown) {
                 r->visible.set(idx);
                 r->occluded.reset(idx);
               }
@@ -469,7 +514,7 @@ bool updateSee(const SeeContext& ctx, const Aabb& box, SeeFans& fans, SeeScratch
                 saturated = true;
                 return false;
               }
-              if (--c == 0) {
+              if (--c == 0 && shown) {
                 r->visible.reset(idx);
                 r->occluded.set(idx);
               }

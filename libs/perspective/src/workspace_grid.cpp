@@ -64,12 +64,18 @@ WorkspaceGrid::WorkspaceGrid(const world::Scene& scene, const GridParams& params
   open_of_.assign(ne, Bitset(n));
   priority_.resize(ne);
   for (std::size_t e = 0; e < ne; ++e) priority_[e] = kindPriority(scene.entities()[e].kind);
+  names_.resize(ne);
+  cell_count_.assign(ne, 0);
   for (std::size_t e = 0; e < ne; ++e) {
+    names_[e] = scene.entities()[e].name;
     voxelise(scene, EntityId(static_cast<std::uint32_t>(e)), cells_[e]);
+    cell_count_[e] = cells_[e].count();
+  }
+  for (std::size_t e = 0; e < ne; ++e) {
     const auto pe = static_cast<std::int32_t>(e);
     cells_[e].forEach([&](std::size_t c) {
       const std::int32_t o = owner_[c];
-      if (o == kFree || priority_[e] < priority_[static_cast<std::size_t>(o)]) owner_[c] = pe;
+      if (o == kFree || before(e, static_cast<std::size_t>(o))) owner_[c] = pe;
     });
     occupied_ |= cells_[e];
   }
@@ -78,6 +84,12 @@ WorkspaceGrid::WorkspaceGrid(const world::Scene& scene, const GridParams& params
     owner8_.resize(n);
     for (std::size_t c = 0; c < n; ++c) owner8_[c] = static_cast<std::uint8_t>(owner_[c] + 1);
   }
+}
+
+bool WorkspaceGrid::before(std::size_t a, std::size_t b) const {
+  if (priority_[a] != priority_[b]) return priority_[a] < priority_[b];
+  if (cell_count_[a] != cell_count_[b]) return cell_count_[a] < cell_count_[b];
+  return names_[a] < names_[b];
 }
 
 bool WorkspaceGrid::cellOf(const Vec3& p, std::array<int, 3>& ijk) const {
@@ -209,7 +221,7 @@ void WorkspaceGrid::extractSupports(const world::Scene& scene, EntityId e) {
 void WorkspaceGrid::resolveOwner(std::size_t c) {
   std::int32_t best = kFree;
   for (std::size_t e = 0; e < cells_.size(); ++e)
-    if (cells_[e].test(c) && (best == kFree || priority_[e] < priority_[static_cast<std::size_t>(best)]))
+    if (cells_[e].test(c) && (best == kFree || before(e, static_cast<std::size_t>(best))))
       best = static_cast<std::int32_t>(e);
   owner_[c] = best;
   if (!owner8_.empty()) owner8_[c] = static_cast<std::uint8_t>(best + 1);
@@ -220,6 +232,7 @@ Bitset WorkspaceGrid::updateEntity(const world::Scene& scene, EntityId e) {
   const std::size_t ei = e.value();
   Bitset touched = cells_[ei];
   voxelise(scene, e, cells_[ei]);
+  cell_count_[ei] = cells_[ei].count();
   touched |= cells_[ei];
   touched.forEach([&](std::size_t c) { resolveOwner(c); });
   extractSupports(scene, e);

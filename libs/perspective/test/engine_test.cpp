@@ -121,15 +121,16 @@ TEST(Monotonicity, MoreEffortNeverSeesOrReachesLessOnRandomScenes) {
         EXPECT_GT(e.map(ap.agent, Ability::kReach, Effort::kLimbTorso).count(),
                   e.map(ap.agent, Ability::kReach, Effort::kLimb).count());
       }
-      // Least efforts agree with the maps: an object seen at level L is seen by the level-L map.
+      // Least efforts agree with the per-state verdicts (object verdicts come from rays aimed at
+      // the object, maps from rays per place, so a small far object may be seen where no place ray
+      // lands on its cells): seen at level L means seen in a state of level L and in none below.
       for (EntityId o : e.objects()) {
         const LeastEffort& le = e.leastEffort(ap.agent, o, Ability::kSee);
-        if (le.effort <= Effort::kWholeBody)
-          EXPECT_GT(e.grid().cellsOf(o).countAnd(e.map(ap.agent, Ability::kSee, le.effort)), 0u);
-        if (le.effort > Effort::kNone && le.effort <= Effort::kWholeBody)
-          EXPECT_EQ(
-              e.grid().cellsOf(o).countAnd(e.map(ap.agent, Ability::kSee, Effort(static_cast<int>(le.effort) - 1))),
-              0u);
+        Effort first = Effort::kNoPossibleKnown;
+        for (std::size_t k = 0; k < ap.see_states.size(); ++k)
+          if (ap.see[k].objects[o.value()].status == SeeStatus::kVisible)
+            first = std::min(first, ap.states[static_cast<std::size_t>(ap.see_states[k])].spec->level);
+        EXPECT_EQ(le.effort, first) << s.entity(o).name;
       }
     }
   }

@@ -147,7 +147,7 @@ void parseSemantics(const YamlValue& root, const KinematicModel& km, const std::
   });
   collect(issues, [&] {
     if (auto postures = root.find("postures")) {
-      postures->allowOnly({"standing", "sitting", "crouching"});
+      postures->allowOnly({"standing", "sitting", "crouching", "rest"});
       for (const std::string& name : postures->keys()) {
         const YamlValue preset = postures->at(name);
         if (!preset.isMap()) preset.fail("a mapping of joint name to value", preset.describe());

@@ -30,7 +30,8 @@ inline constexpr int kEffortLevels = 6;
 inline constexpr int kMapLevels = 4;
 
 /// How a virtual state moves the head.
-enum class HeadAction : std::uint8_t { kCurrent, kStraight, kLeft, kRight };
+/// kUp tilts the head up to the neck-tilt limit, looking straight ahead (Eq. 4.5 Tilt_Head).
+enum class HeadAction : std::uint8_t { kCurrent, kStraight, kLeft, kRight, kUp };
 /// How a virtual state turns the torso (until collision or the waist-yaw limit).
 enum class TorsoTurn : std::uint8_t { kCurrent, kLeft, kRight };
 

@@ -5,9 +5,11 @@
 #pragma once
 
 #include <deque>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "manava/core/bitset.h"
@@ -50,6 +52,8 @@ struct ObjectReach {
   ReachStatus status = ReachStatus::kUnreachable;
   int reachable_cells = 0;
   std::vector<EntityId> obstructors;  ///< nearest to the shoulder first
+  /// Reachable: distance from the shoulder to the nearest point of the object the hand reaches (m).
+  double distance = std::numeric_limits<double>::infinity();
 };
 
 /// Place and object results of one see-state.
@@ -68,7 +72,8 @@ struct LeastEffort {
   Effort effort = Effort::kNoPossibleKnown;
   std::vector<std::string> actions;    ///< enabling actions in order
   std::string state;                   ///< achieving virtual state code ("" when none)
-  int hand = -1;                       ///< reach: arm index in the agent's model
+  int hand = -1;                       ///< reach: arm index in the agent's model (the nearest of `hands`)
+  std::vector<int> hands;              ///< reach: every arm that reaches at this effort, nearest first
   double score = 0.0;                  ///< see: visible fraction in the achieving state
   std::vector<EntityId> blockers;      ///< occluders / obstructors in the least-effort state where it is blocked
   std::optional<Pose> displaced_base;  ///< Displacement: the chosen base pose
@@ -123,7 +128,9 @@ struct SceneChange {
 
 /// Request options.
 struct ComputeRequest {
-  bool naive = false;  ///< reference algorithm: one ray per cell per state, no reuse (benchmark)
+  /// The exact reference (benchmark, accuracy tests): per state one ray against the shapes to every
+  /// cell centre in view / within reach, no grid, no reuse; object verdicts as always (exact).
+  bool naive = false;
 };
 
 /// The engine. Holds a reference to the scene (which must outlive it) and its own grid, ray and
@@ -152,12 +159,16 @@ class PerspectiveEngine {
 
   /// The Mightability Map of (agent, ability, effort, hand): cumulative over levels ≤ effort,
   /// clamped to Whole_Body. hand = -1: union of every hand (see ignores it).
-  /// The reference is invalidated by the next compute or update.
+  /// The reference is invalidated by the next compute or update. Repeated calls return the same
+  /// bitset (an any-hand union is made once per agent and level): const calls do not grow memory.
   const Bitset& map(AgentId agent, Ability ability, Effort effort, int hand = -1) const;
   /// Cells visible/reachable (hand -1 = any) by the agent in the exact state `code`, or nullptr.
   const Bitset* stateMap(AgentId agent, Ability ability, const std::string& code, int hand = -1) const;
 
   const LeastEffort& leastEffort(AgentId agent, EntityId object, Ability ability) const;
+  /// Any-hand unions made by map() / stateMap() since the last compute or update (bounded by
+  /// agents x (levels + reach states)).
+  std::size_t cachedUnionCount() const;
   /// Displacement effort (§4.5.1.1) computed on demand: ranked base poses from which the agent
   /// (standing, leaning if needed) reaches (or sees) the object, with a floor path from its base.
   std::vector<DisplacementCandidate> displacement(AgentId agent, EntityId object, Ability ability) const;
@@ -175,6 +186,8 @@ class PerspectiveEngine {
   void recomputeAgent(std::size_t i, std::vector<VirtualState> states, bool naive);
   void recomputeReach(std::size_t i, bool naive);
   void recomputeSee(std::size_t i, bool naive);
+  void refreshSeeObjects(std::size_t i);
+  void refreshReachObjects(std::size_t i);
   const world::Scene& scene_;
   PerspectiveParams params_;
   EffortHierarchy hierarchy_;
@@ -182,7 +195,9 @@ class PerspectiveEngine {
   std::unique_ptr<Impl> impl_;
   std::vector<AgentPerspective> agents_;
   PerspectiveTiming timing_;
-  mutable std::deque<Bitset> union_cache_;
+  const Bitset& unionOf(std::size_t key, const std::vector<Bitset>& parts) const;
+  /// Any-hand unions by (agent, level or state): node-based, so references stay valid.
+  mutable std::unordered_map<std::size_t, Bitset> union_of_;
 };
 
 }  // namespace manava::perspective

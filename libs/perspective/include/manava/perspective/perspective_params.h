@@ -25,9 +25,11 @@ struct PerspectiveParams {
   /// Angular spacing of the eye rays (rad). 0 = cell / ray_reference_distance, so neighbouring
   /// rays are one cell apart at that distance (the thesis samples its screen at cell size).
   double ray_angle_step = 0.0;
-  /// m, see ray_angle_step. 1.25 m gives 0.04 rad at 5 cm: about 44 x 33 rays for a 100° x 75°
-  /// field of view, the order of the thesis code's 40 x 40 screen (original_code_parameters.md §4).
-  double ray_reference_distance = 1.25;
+  /// m, see ray_angle_step. 2 m gives 0.025 rad at 5 cm: about 70 x 52 rays for a 100° x 75°
+  /// field of view (the thesis code's 40 x 40 screen, original_code_parameters.md §4, is 1.25 m:
+  /// its rays leave a quarter of the visible cells at 1.5–2 m unseen, issue 9). Rays then land one
+  /// cell apart up to 2 m; the place map still misses cells between rays farther out.
+  double ray_reference_distance = 2.0;
   /// See-states whose eye points lie closer than this share one ray fan (gaze only changes which
   /// rays belong to which state's field of view).
   double eye_share_distance = 1e-4;

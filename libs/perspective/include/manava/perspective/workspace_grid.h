@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "manava/core/bitset.h"
@@ -25,8 +26,10 @@ struct GridParams {
 
 /// A 3D grid over the scene's workspace box. Cell (i, j, k) covers
 /// [min + (i, j, k) * cell, min + (i + 1, j + 1, k + 1) * cell); index = i + nx * (j + ny * k).
-/// Owner priority when several entities touch a cell: object > furniture > agent, then lower id,
-/// so an agent's own cells (skipped by its own rays) never punch holes into furniture.
+/// Owner priority when several entities touch a cell: object > furniture > agent (an agent's own
+/// cells, skipped by its own rays, never punch holes into furniture), then the entity with fewer
+/// cells (an object inside or under another keeps its cells), then the name: never the order of
+/// the scene file.
 class WorkspaceGrid {
  public:
   static constexpr std::int32_t kFree = -1;
@@ -82,13 +85,17 @@ class WorkspaceGrid {
   void voxelise(const world::Scene& scene, EntityId e, Bitset& out) const;
   void extractSupports(const world::Scene& scene, EntityId e);
   void resolveOwner(std::size_t idx);
+  /// Whether entity a takes a shared cell from entity b (see the class comment).
+  bool before(std::size_t a, std::size_t b) const;
 
   world::Workspace ws_;
   GridParams params_;
   int nx_ = 0, ny_ = 0, nz_ = 0;
   std::vector<std::int32_t> owner_;
   std::vector<std::uint8_t> owner8_;
-  std::vector<std::uint8_t> priority_;  ///< per entity: 0 object, 1 furniture, 2 agent
+  std::vector<std::uint8_t> priority_;   ///< per entity: 0 object, 1 furniture, 2 agent
+  std::vector<std::size_t> cell_count_;  ///< per entity: cells it touches
+  std::vector<std::string> names_;
   Bitset occupied_;
   std::vector<Bitset> cells_;
   Bitset support_, open_;
