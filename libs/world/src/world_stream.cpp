@@ -1,6 +1,7 @@
 // JSON Lines world-state streams (nlohmann::json).
 #include "manava/world/world_stream.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -22,8 +23,37 @@ Vec3 readVec3(const json& j, const std::string& file, int line, const std::strin
   for (int i = 0; i < 3; ++i) {
     if (!j[i].is_number()) bad(file, line, key, "a list of 3 numbers", j.dump());
     v[i] = j[i].get<double>();
+    if (!std::isfinite(v[i])) bad(file, line, key, "a list of 3 finite numbers", j.dump());
   }
   return v;
+}
+
+/// Dotted key path of the JSON object keys open at byte `pos` of a line ("poses.box.xyz"), so a
+/// syntax error (NaN, a truncated line) still names where it happened.
+std::string keyAt(const std::string& text, std::size_t pos) {
+  std::vector<std::string> stack;
+  for (std::size_t i = 0; i < text.size() && i < pos; ++i) {
+    const char c = text[i];
+    if (c == '{')
+      stack.emplace_back();
+    else if (c == '[')
+      stack.emplace_back("[]");
+    else if ((c == '}' || c == ']') && !stack.empty())
+      stack.pop_back();
+    else if (c == '"') {
+      std::size_t e = i + 1;
+      while (e < text.size() && text[e] != '"') e += text[e] == '\\' ? 2 : 1;
+      std::size_t k = e + 1;
+      while (k < text.size() && (text[k] == ' ' || text[k] == '\t')) ++k;
+      if (k < text.size() && text[k] == ':' && !stack.empty() && stack.back() != "[]")
+        stack.back() = text.substr(i + 1, e - i - 1);
+      i = e;
+    }
+  }
+  std::string key;
+  for (const std::string& s : stack)
+    if (!s.empty() && s != "[]") key += (key.empty() ? "" : ".") + s;
+  return key;
 }
 
 bool isRevolute(const Joint& j) { return j.type == JointType::Revolute || j.type == JointType::Continuous; }
@@ -41,7 +71,11 @@ std::vector<WorldFrame> parseWorldStream(const std::string& text, const std::str
     try {
       j = json::parse(line_text);
     } catch (const json::parse_error& e) {
-      bad(name, line, "", "one JSON object per line", e.what());
+      // e.byte is 1-based and points past the offending character.
+      const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+      const std::string near = line_text.substr(at > 8 ? at - 8 : 0, 16);
+      bad(name, line, keyAt(line_text, at), "one JSON object per line (finite numbers, complete)",
+          at >= line_text.size() ? "a line that ends early" : "'" + near + "'");
     }
     if (!j.is_object()) bad(name, line, "", "a JSON object", j.dump());
     WorldFrame f;
@@ -51,10 +85,12 @@ std::vector<WorldFrame> parseWorldStream(const std::string& text, const std::str
         bad(name, line, it.key(), "one of the keys t, poses, joints", "unknown key '" + it.key() + "'");
     if (!j.contains("t") || !j["t"].is_number()) bad(name, line, "t", "a time in seconds", j.value("t", json()).dump());
     f.t = j["t"].get<double>();
+    if (!std::isfinite(f.t)) bad(name, line, "t", "a finite time in seconds", j["t"].dump());
     if (!frames.empty() && f.t < frames.back().t)
       bad(name, line, "t", "times that do not decrease (previous " + std::to_string(frames.back().t) + ")",
           std::to_string(f.t));
     if (j.contains("poses")) {
+      if (!j["poses"].is_object()) bad(name, line, "poses", "a mapping of entity id to pose", j["poses"].dump());
       for (auto& [id, p] : j["poses"].items()) {
         const std::string key = "poses." + id;
         if (!p.is_object() || !p.contains("xyz")) bad(name, line, key, "an object with xyz (and rpy)", p.dump());
@@ -64,10 +100,12 @@ std::vector<WorldFrame> parseWorldStream(const std::string& text, const std::str
       }
     }
     if (j.contains("joints")) {
+      if (!j["joints"].is_object()) bad(name, line, "joints", "a mapping of agent id to joints", j["joints"].dump());
       for (auto& [id, js] : j["joints"].items()) {
         if (!js.is_object()) bad(name, line, "joints." + id, "a mapping of joint name to value", js.dump());
         for (auto& [jn, v] : js.items()) {
-          if (!v.is_number()) bad(name, line, "joints." + id + "." + jn, "a number", v.dump());
+          if (!v.is_number() || !std::isfinite(v.get<double>()))
+            bad(name, line, "joints." + id + "." + jn, "a finite number", v.dump());
           f.joints[id][jn] = v.get<double>();  // unit conversion needs the model: see applyFrame
         }
       }
@@ -79,6 +117,24 @@ std::vector<WorldFrame> parseWorldStream(const std::string& text, const std::str
 
 std::vector<WorldFrame> loadWorldStream(const std::filesystem::path& file) {
   return parseWorldStream(readTextFile(file), file.string());
+}
+
+void validateWorldStream(const Scene& scene, const std::vector<WorldFrame>& frames, const std::string& stream_name) {
+  for (const WorldFrame& frame : frames) {
+    for (const auto& [id, pose] : frame.poses)
+      if (!scene.findEntity(id))
+        bad(stream_name, frame.line, "poses." + id, "an entity of the scene", "unknown id '" + id + "'");
+    for (const auto& [id, values] : frame.joints) {
+      auto a = scene.findAgent(id);
+      if (!a) bad(stream_name, frame.line, "joints." + id, "an agent of the scene", "unknown id '" + id + "'");
+      const auto& kin = scene.agent(*a).model->kinematics;
+      for (const auto& [jn, v] : values) {
+        const int j = kin.jointIndex(jn);
+        if (j < 0 || kin.joints[j].q_index < 0)
+          bad(stream_name, frame.line, "joints." + id + "." + jn, "a movable joint of " + id, "'" + jn + "'");
+      }
+    }
+  }
 }
 
 std::vector<EntityId> applyFrame(Scene& scene, const WorldFrame& frame, const std::string& stream_name) {

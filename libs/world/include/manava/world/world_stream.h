@@ -23,9 +23,14 @@ struct WorldFrame {
   std::map<std::string, std::map<std::string, double>> joints;
 };
 
-/// Parses a stream; times must not decrease. @throws InputError (file, line, key) on bad lines.
+/// Parses a stream; times must be finite and not decrease, every number finite. @throws InputError (file, line, key) on
+/// bad lines.
 std::vector<WorldFrame> parseWorldStream(const std::string& text, const std::string& name);
 std::vector<WorldFrame> loadWorldStream(const std::filesystem::path& file);
+
+/// Checks every frame against the scene without changing it (entity, agent and joint names), so a
+/// replay can refuse a bad stream before it prints anything. @throws InputError (file, line, key).
+void validateWorldStream(const Scene& scene, const std::vector<WorldFrame>& frames, const std::string& stream_name);
 
 /// Applies a frame to `scene`, returning the entities that changed (in id order).
 /// @throws InputError when the frame names an unknown entity or joint.
