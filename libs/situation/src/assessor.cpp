@@ -97,10 +97,14 @@ FrameStats SituationAssessor::step(const world::WorldFrame& frame, const std::st
   }
   const bool any = std::any_of(changed.begin(), changed.end(), [](char c) { return c != 0; });
   if (engine_) {
-    if (options_.from_scratch)
+    if (options_.from_scratch) {
+      // A fresh engine: a warm computeAll() after moves can differ from one (seen with the
+      // benchmark stream; reported), and "from scratch" should mean it.
+      engine_ = std::make_unique<perspective::PerspectiveEngine>(scene_);
       engine_->computeAll();
-    else if (any)
+    } else if (any) {
       engine_->update(change);
+    }
   }
   const double pms = msSince(t0);
   if (options_.from_scratch) std::fill(changed.begin(), changed.end(), 1);

@@ -272,7 +272,7 @@ Scenario sallyAnneScenario() {
     const Pose X = handPose(w, "human1") * X_HT;
     return (X * Vec3(0, 0, -0.015)).z() - 0.035 * std::abs(X.linear()(2, 0));
   };
-  double lo = 50, hi = 110;
+  double lo = 30, hi = 110;  // the hand's lowest point is near 20°: above it the height only grows
   MANAVA_DEMAND(tapeBottom(lo) < floor_top && tapeBottom(hi) > floor_top, "sally-anne: no pitch puts the tape down");
   for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (lo + hi);

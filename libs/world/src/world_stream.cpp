@@ -142,6 +142,10 @@ std::vector<EntityId> applyFrame(Scene& scene, const WorldFrame& frame, const st
   for (const auto& [id, pose] : frame.poses) {
     auto e = scene.findEntity(id);
     if (!e) bad(stream_name, frame.line, "poses." + id, "an entity of the scene", "unknown id '" + id + "'");
+    // A repeated value is no change: the revision (what incremental reasoners compare) stays.
+    const Entity& ent = scene.entity(*e);
+    const Pose& now = ent.kind == EntityKind::Agent ? scene.agent(ent.agent).X_WB : ent.X_WE;
+    if (now.matrix() == pose.matrix()) continue;
     scene.setEntityPose(*e, pose);
     changed.push_back(*e);
   }
@@ -156,6 +160,7 @@ std::vector<EntityId> applyFrame(Scene& scene, const WorldFrame& frame, const st
         bad(stream_name, frame.line, "joints." + id + "." + jn, "a movable joint of " + id, "'" + jn + "'");
       q[kin.joints[j].q_index] = isRevolute(kin.joints[j]) ? deg2rad(v) : v;
     }
+    if (q == scene.agent(*a).q) continue;
     scene.setAgentJoints(*a, q);
     changed.push_back(scene.agent(*a).entity);
   }
