@@ -2,9 +2,10 @@
 file(GLOB MANAVA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # Subcommands of a layer that is not built (MANAVA_SKIP_LAYERS) are left out with it.
 set(MANAVA_CLI_FILES_perspective cmd_perspective.cpp cmd_bench_perspective.cpp cmd_demo_perspective.cpp)
+set(MANAVA_CLI_FILES_situation cmd_facts.cpp cmd_bench_situation.cpp cmd_demo_situation.cpp)
 set(MANAVA_CLI_FILES_navigation cmd_navigate.cpp cmd_bench_navigation.cpp cmd_demo_navigation.cpp)
 set(MANAVA_CLI_FILES_guide cmd_guide.cpp cmd_bench_guide.cpp cmd_demo_guide.cpp)
-foreach(layer perspective navigation guide)
+foreach(layer perspective situation navigation guide)
   if(NOT TARGET manava_${layer})
     foreach(f ${MANAVA_CLI_FILES_${layer}})
       list(REMOVE_ITEM MANAVA_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <set>
 
 #include "manava/perspective/perspective_engine.h"
@@ -10,6 +11,12 @@
 
 namespace manava::situation {
 namespace {
+
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -66,6 +73,7 @@ FrameStats SituationAssessor::step(const world::WorldFrame& frame, const std::st
     throw InputError(InputIssue{
         {stream_name, frame.line, 0}, "t", "a time not before " + std::to_string(t_), std::to_string(frame.t)});
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuMs();
   world::applyFrame(scene_, frame, stream_name);
   // Issue 15: what changed comes from the scene's per-entity revisions, not from the frame's lists.
   std::vector<char> changed(scene_.entities().size(), 0);
@@ -114,6 +122,7 @@ FrameStats SituationAssessor::step(const world::WorldFrame& frame, const std::st
   st.perspective_ms = pms;
   st.total_ms = msSince(t0);
   st.facts_ms = st.total_ms - pms;
+  st.cpu_ms = threadCpuMs() - cpu0;
   t_ = frame.t;
   return st;
 }

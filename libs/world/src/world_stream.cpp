@@ -76,6 +76,15 @@ std::vector<WorldFrame> parseWorldStream(const std::string& text, const std::str
       const std::string near = line_text.substr(at > 8 ? at - 8 : 0, 16);
       bad(name, line, keyAt(line_text, at), "one JSON object per line (finite numbers, complete)",
           at >= line_text.size() ? "a line that ends early" : "'" + near + "'");
+    } catch (const json::out_of_range& e) {  // a number beyond double range, e.g. 1e999
+      const std::string what = e.what(), mark = "parsing '";
+      const auto q = what.find(mark);
+      const std::string token = q == std::string::npos
+                                    ? ""
+                                    : what.substr(q + mark.size(), what.find('\'', q + mark.size()) - q - mark.size());
+      const auto at = token.empty() ? std::string::npos : line_text.find(token);
+      bad(name, line, at == std::string::npos ? "" : keyAt(line_text, at), "a finite number",
+          token.empty() ? what : "'" + token + "'");
     }
     if (!j.is_object()) bad(name, line, "", "a JSON object", j.dump());
     WorldFrame f;

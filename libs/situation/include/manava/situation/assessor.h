@@ -32,7 +32,8 @@ struct FrameStats {
   int changed_entities = 0;
   int groups_recomputed = 0;  ///< fact groups the detectors recomputed
   int fact_changes = 0;
-  double perspective_ms = 0.0, facts_ms = 0.0, total_ms = 0.0;
+  double perspective_ms = 0.0, facts_ms = 0.0, total_ms = 0.0;  ///< wall clock
+  double cpu_ms = 0.0;  ///< this thread's CPU time for the frame (what one dedicated core would take)
 };
 
 /// A false belief: what `agent` believes about `subject` (the belief predicates) differs from the
