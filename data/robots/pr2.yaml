@@ -13,4 +13,10 @@ neck: {pan: head_pan, tilt: head_tilt}
 mobile_base: true
 can_stand: false
 gripper: parallel
+# Parallel-jaw geometry for grasp synthesis (libs/affordance, docs/affordance.md): pads and palm as in
+# pr2.urdf r_gripper_palm_link (fingers 0.07 x 0.015 x 0.02, palm box 0.1 x 0.08 x 0.05); max opening of
+# the PR2 gripper about 0.086 m [INTERP]; hand link r_gripper_tool_frame 0.06 m ahead of the palm face.
+gripper_geometry: {min_opening: 0.005, max_opening: 0.086, finger_depth: 0.07, finger_width: 0.02,
+                   finger_thickness: 0.015, palm: [0.1, 0.08, 0.05], friction: 0.3, depths: [0.01, 0.035],
+                   tool_offset: 0.06, tool_rpy: [0, 0, 0]}
 upper_torso_links: [torso_lift_link, head_pan_link, head_tilt_link, r_shoulder_pan_link, l_shoulder_pan_link]

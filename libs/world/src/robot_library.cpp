@@ -66,8 +66,9 @@ void parseSemantics(const YamlValue& root, const KinematicModel& km, const std::
   AgentSemantics& sem = model.semantics;
   sem.kind = AgentKind::Robot;
   collect(issues, [&] {
+    // gripper_geometry is read by the affordance layer (grasp synthesis), not here.
     root.allowOnly({"name", "eye", "fov", "arms", "neck", "torso", "mobile_base", "can_stand", "gripper",
-                    "upper_torso_links", "postures"});
+                    "gripper_geometry", "upper_torso_links", "postures"});
   });
   collect(issues, [&] {
     if (auto n = root.find("name")) model.name = n->asString();

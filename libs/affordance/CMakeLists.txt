@@ -1,0 +1,12 @@
+# Affordance analysis (thesis ch. 5.2–5.3, 7.4): the object property database (grasps, compatible
+# grasps, stable placements), agent–agent task candidates on Mightability Maps, agent–object,
+# object–agent and agent–location affordances.
+file(GLOB AFFORDANCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+manava_library(affordance
+  SOURCES ${AFFORDANCE_SOURCES}
+  PUBLIC_DEPS manava::perspective manava::world manava::core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS fmt::fmt fcl embree)
+
+manava_test(affordance_test
+  SOURCES test/object_database_test.cpp
+  DEPS manava::affordance)
