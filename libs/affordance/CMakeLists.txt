@@ -10,3 +10,13 @@ manava_library(affordance
 manava_test(affordance_test
   SOURCES test/object_database_test.cpp
   DEPS manava::affordance)
+manava_test(affordance_tasks_test
+  SOURCES test/tasks_test.cpp
+  DEPS manava::affordance
+  LABELS scenario)
+manava_test(affordance_cli_test
+  SOURCES test/cli_test.cpp
+  DEPS manava::core nlohmann_json::nlohmann_json)
+if(TARGET affordance_cli_test)
+  add_dependencies(affordance_cli_test manava)
+endif()

@@ -1,0 +1,112 @@
+// `manava affordances` and `manava grasps` as a user runs them: JSON keys of the issue, exit codes
+// (0 candidates, 1 infeasible, 2 bad input with a clear message).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "manava_build_paths.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+};
+
+CliRun run(const std::string& args, bool merge_stderr = true) {
+  const fs::path cache = fs::temp_directory_path() / ("manava-aff-cli-" + std::to_string(::getpid()));
+  const std::string cmd = "MANAVA_CACHE_DIR=" + cache.string() + " " + std::string(MANAVA_EXE) + " " + args +
+                          (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kDefault = MANAVA_DATA_DIR "/scenes/table-two-humans-pr2.yaml";
+
+TEST(AffordanceCli, GiveJsonHasTheIssuesKeys) {
+  const CliRun r = run("affordances " + kDefault +
+                           " --task give --performer pr2 --target human1 --object bottle --max-effort human1=Arm_Torso "
+                           "--criterion balance --json",
+                       false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["task"], "give");
+  EXPECT_EQ(j["performer"], "pr2");
+  EXPECT_EQ(j["target"], "human1");
+  EXPECT_EQ(j["object"], "bottle");
+  for (const char* who : {"performer", "target"})
+    for (const char* ab : {"see", "reach"}) EXPECT_TRUE(j["efforts"][who][ab].is_string()) << who << ab;
+  EXPECT_NE(j["efforts"]["target"]["reach"], "Whole_Body");  // capped at Arm_Torso
+  ASSERT_GT(j["count"].get<int>(), 0);
+  EXPECT_EQ(j["count"].get<std::size_t>(), j["candidates"].size());
+  const auto& c0 = j["candidates"][0];
+  EXPECT_EQ(c0["xyz"].size(), 3u);
+  EXPECT_TRUE(c0["weight"].is_number());
+  EXPECT_TRUE(c0.contains("support"));
+  ASSERT_GE(j["reduction"].size(), 5u);  // domain + four constraints
+  EXPECT_EQ(j["reduction"].back()["cells"], j["count"]);
+}
+
+TEST(AffordanceCli, HideOnTheTableNamesTheSupport) {
+  const CliRun r = run("affordances " + kDefault + " --task hide --performer pr2 --target human1 --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_GT(j["count"].get<int>(), 0);
+  for (const auto& c : j["candidates"]) EXPECT_TRUE(c["support"].is_string());
+}
+
+TEST(AffordanceCli, AgentListing) {
+  const CliRun r = run("affordances " + kDefault + " --agent human1 --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["agent"], "human1");
+  EXPECT_FALSE(j["objects"].empty());
+  EXPECT_FALSE(j["places"].empty());
+}
+
+TEST(AffordanceCli, GraspsJson) {
+  const CliRun r = run("grasps " + kDefault + " --object bottle --hand pr2 --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["hand"], "pr2");
+  EXPECT_FALSE(j["grasps"].empty());
+  EXPECT_FALSE(j["placements"].empty());
+  EXPECT_EQ(j["yaws_deg"].size(), 10u);
+  const CliRun again = run("grasps " + kDefault + " --object bottle --hand pr2 --json", false);
+  EXPECT_EQ(nlohmann::json::parse(again.out)["cache"], "hit");
+}
+
+TEST(AffordanceCli, BadInputExitsTwoWithAClearMessage) {
+  struct Case {
+    std::string args, needle;
+  };
+  const std::vector<Case> cases = {
+      {"affordances " + kDefault + " --task juggle --performer pr2 --target human1", "--task"},
+      {"affordances " + kDefault + " --task give --performer r2d2 --target human1", "--performer"},
+      {"affordances " + kDefault + " --task give --performer pr2 --target human1 --max-effort human1=Lazy_Effort",
+       "--max-effort"},
+      {"affordances " + kDefault + " --task give --performer pr2 --target human1 --criterion fair", "--criterion"},
+      {"grasps " + kDefault + " --object human1 --hand pr2", "--object"},
+      {"grasps " + kDefault + " --object bottle --hand tentacle", "--hand"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.needle), std::string::npos) << r.out;
+  }
+}
+
+}  // namespace
