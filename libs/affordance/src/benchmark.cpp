@@ -1,9 +1,8 @@
 // The affordance benchmark (docs/affordance.md "Benchmark"): best-of-repeats wall times, one core.
 #include "manava/affordance/benchmark.h"
 
+#include <time.h>
 #include <unistd.h>
-
-#include <chrono>
 
 #include "manava/affordance/object_database.h"
 #include "manava/affordance/tasks.h"
@@ -14,13 +13,21 @@ namespace manava::affordance {
 
 namespace {
 
+// CPU time of this thread (ms): the machine the benchmark runs on may be shared, and the budget
+// of the issue is "on one core".
+double cpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
 template <class F>
 double bestMs(int repeats, F&& f) {
   double best = 1e300;
   for (int r = 0; r < std::max(1, repeats); ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpuMs();
     f();
-    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    best = std::min(best, cpuMs() - t0);
   }
   return best;
 }
@@ -43,6 +50,7 @@ nlohmann::json runAffordanceBenchmark(const AffordanceBenchRequest& req) {
         for (const auto& name : ev.library().names()) queries.push_back({name, p, t, object});
   nlohmann::json j;
   j["scene"] = scene.name;
+  j["clock"] = "thread_cpu";
   j["cells"] = engine.grid().cellCount();
   j["pairs"] = agents.size() * (agents.size() - 1);
   j["tasks"] = ev.library().names().size();
@@ -75,9 +83,9 @@ nlohmann::json runAffordanceBenchmark(const AffordanceBenchRequest& req) {
       if (ent.kind != world::EntityKind::Object || !ent.props.graspable) continue;
       for (const std::string hand : {"pr2", "human"}) {
         ObjectDatabase cold(dir, dataDir());
-        const auto t0 = std::chrono::steady_clock::now();
+        const double t0 = cpuMs();
         const auto& p = cold.get(ent.shape, hand, ent.name);
-        const double cold_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        const double cold_ms = cpuMs() - t0;
         const double warm_ms = bestMs(req.repeats, [&] {
           ObjectDatabase warm(dir, dataDir());
           warm.get(ent.shape, hand, ent.name);

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <mutex>
 
+#include "geometry_internal.h"
 #include "manava/core/file_io.h"
 #include "manava/core/yaml_input.h"
-#include "manava/perspective/map_algebra.h"
 
 namespace manava::affordance {
 
@@ -22,10 +22,10 @@ std::map<std::string, Criterion>& criteria();
 
 double gaussian(double d, double sigma) { return std::exp(-0.5 * d * d / (sigma * sigma)); }
 
-// Least map level (0..3) of `agent` holding the cell for `a`, or −1.
-int leastLevel(const perspective::PerspectiveEngine& e, AgentId agent, Ability a, std::size_t cell) {
+// Least map level (0..3) holding the cell, or −1.
+int leastLevel(const std::array<const Bitset*, perspective::kMapLevels>& maps, std::size_t cell) {
   for (int l = 0; l < perspective::kMapLevels; ++l)
-    if (e.map(agent, a, static_cast<Effort>(l)).test(cell)) return l;
+    if (maps[static_cast<std::size_t>(l)] && maps[static_cast<std::size_t>(l)]->test(cell)) return l;
   return -1;
 }
 
@@ -34,8 +34,8 @@ std::map<std::string, Criterion>& criteria() {
     std::map<std::string, Criterion> m;
     // Comfort: places the target sees and reaches with lower effort first (1 at No_Effort/Arm).
     m["comfort"] = [](const WeightContext& w, std::size_t cell, const Vec3&) {
-      const int ls = leastLevel(w.engine, w.query.target, Ability::kSee, cell);
-      const int lr = leastLevel(w.engine, w.query.target, Ability::kReach, cell);
+      const int ls = leastLevel(w.target_see, cell);
+      const int lr = leastLevel(w.target_reach, cell);
       const double s = ls < 0 ? 0.0 : 1.0 - ls / 3.0;
       const double r = lr < 0 ? 0.0 : 1.0 - std::max(0, lr - 1) / 2.0;
       return 0.5 * (s + r);
@@ -172,7 +172,7 @@ TaskEvaluator::TaskEvaluator(const perspective::PerspectiveEngine& engine, const
 
 const Bitset& TaskEvaluator::constraintMap(const TaskSpec& t, const TaskConstraint& c, AgentId agent, Effort e,
                                            std::optional<EntityId> object) {
-  const Bitset& raw = engine_.map(agent, c.ability, e);
+  const Bitset& raw = baseMap(agent, c.ability, e);
   // Object size (§5.2.4.1, ambiguity 18): the target's maps grow by a sphere of 2·l for
   // cooperative tasks. For competitive ones the object stands on the candidate cell and rises l
   // above it, so the target's map behind a `false` constraint grows downwards by l (a cell is
@@ -189,7 +189,8 @@ const Bitset& TaskEvaluator::constraintMap(const TaskSpec& t, const TaskConstrai
       std::make_tuple(static_cast<int>(agent.value()), static_cast<int>(c.ability), static_cast<int>(e), mm);
   auto it = grown_.find(key);
   if (it != grown_.end()) return it->second;
-  if (grow) return grown_.emplace(key, perspective::growBySphere(raw, engine_.grid(), radius)).first->second;
+  if (grow)
+    return grown_.emplace(key, dilateBySphere(raw, engine_.grid().dims(), engine_.grid().cell(), radius)).first->second;
   const auto dims = engine_.grid().dims();
   const std::size_t layer = static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]);
   const auto n = static_cast<std::size_t>(std::ceil(radius / engine_.grid().cell() - 1e-9));
@@ -198,6 +199,23 @@ const Bitset& TaskEvaluator::constraintMap(const TaskSpec& t, const TaskConstrai
     for (std::size_t k = 1; k <= n && k * layer <= idx; ++k) down.set(idx - k * layer);
   });
   return grown_.emplace(key, std::move(down)).first->second;
+}
+
+const Bitset& TaskEvaluator::baseMap(AgentId agent, Ability a, Effort e) {
+  // The engine's map(…, hand −1) builds a fresh union per call; the evaluator keeps its own, once.
+  const int level = std::min(static_cast<int>(e), perspective::kMapLevels - 1);
+  const auto key = std::make_tuple(static_cast<int>(agent.value()), static_cast<int>(a), level);
+  if (auto it = base_.find(key); it != base_.end()) return it->second;
+  const auto L = static_cast<Effort>(level);
+  Bitset m;
+  if (a == Ability::kSee) {
+    m = engine_.map(agent, a, L);
+  } else {
+    m = Bitset(engine_.grid().cellCount());
+    const std::size_t hands = engine_.scene().agent(agent).model->semantics.arms.size();
+    for (std::size_t h = 0; h < hands; ++h) m |= engine_.map(agent, a, L, static_cast<int>(h));
+  }
+  return base_.emplace(key, std::move(m)).first->second;
 }
 
 void TaskEvaluator::prepare(const std::vector<AgentId>& agents, std::optional<EntityId> object) {
@@ -256,6 +274,10 @@ TaskResult TaskEvaluator::evaluate(const TaskQuery& q, const AgentEfforts& pe, c
                     shoulderOf(scene.agent(q.performer)),
                     std::nullopt};
     if (q.object) w.object_position = scene.entityAabb(*q.object).center();
+    for (int l = 0; l < perspective::kMapLevels; ++l) {
+      w.target_see[static_cast<std::size_t>(l)] = &baseMap(q.target, Ability::kSee, static_cast<Effort>(l));
+      w.target_reach[static_cast<std::size_t>(l)] = &baseMap(q.target, Ability::kReach, static_cast<Effort>(l));
+    }
     double total = 0.0;
     for (const auto& [k, v] : spec->weights) total += std::abs(v);
     const auto& grid = engine_.grid();

@@ -8,8 +8,11 @@
 
 #include <cstdio>
 
+#include "../src/geometry_internal.h"
 #include "manava/core/error.h"
 #include "manava/core/file_io.h"
+#include "manava/core/random.h"
+#include "manava/perspective/map_algebra.h"
 #include "manava/world/raycast.h"
 #include "manava/world/scene_loader.h"
 #include "manava_build_paths.h"
@@ -295,6 +298,21 @@ TEST(Tasks, NoSolutionAtLowCapsBecomesSolvableWhenTheTargetCapIsRaised) {
   ASSERT_EQ(high.outcome.status, Status::kExact);
   EXPECT_GT(high.target_efforts.reach, Effort::kLimb);
   EXPECT_FALSE(high.candidates.empty());
+}
+
+// The evaluator's distance-transform dilation equals the perspective layer's stencil growth.
+TEST(Tasks, SphereDilationMatchesTheStencilGrowth) {
+  Fixture& f = defaultScene();
+  const auto& g = f.engine->grid();
+  Bitset m(g.cellCount());
+  Rng rng(7);
+  for (int k = 0; k < 300; ++k) m.set(static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(g.cellCount()) - 1)));
+  for (double r : {0.0, 0.05, 0.12, 0.5}) {
+    const Bitset fast = dilateBySphere(m, g.dims(), g.cell(), r);
+    const Bitset ref = perspective::growBySphere(m, g, r);
+    EXPECT_EQ(fast.count(), ref.count()) << r;
+    EXPECT_TRUE(fast == ref) << r;
+  }
 }
 
 TEST(Tasks, EffortStepsAndCaps) {

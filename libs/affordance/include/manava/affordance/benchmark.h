@@ -16,10 +16,10 @@ struct AffordanceBenchRequest {
   bool grasps = true;             ///< also time the grasp database (cold build into a fresh temp dir, warm load)
 };
 
-/// Keys: scene, cells, pairs, tasks, evaluations, prepare_ms (grown maps), tasks_ms (all tasks at
-/// the agents' top steps, bit operations, no weighting), scalar_ms (the same sets by a per-cell loop),
-/// ratio (scalar / bitset), least_effort_ms (the §5.3 loop with weighting and sorting for every
-/// task and pair), counts_equal, grasps[]{object, hand, grasps, placements, cold_ms, warm_ms}.
+/// Times are this thread's CPU milliseconds (best of repeats). Keys: scene, clock, cells, pairs, tasks, evaluations,
+/// prepare_ms (grown maps), tasks_ms (all tasks at the agents' top steps, bit operations, no weighting), scalar_ms (the
+/// same sets by a per-cell loop), ratio (scalar / bitset), least_effort_ms (the §5.3 loop with weighting and sorting
+/// for every task and pair), counts_equal, grasps[]{object, hand, grasps, placements, cold_ms, warm_ms}.
 nlohmann::json runAffordanceBenchmark(const AffordanceBenchRequest& req);
 
 }  // namespace manava::affordance

@@ -6,6 +6,7 @@
 // sorted. leastEffortTask iterates the agents' efforts upward until the set is non-empty (§5.3).
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -101,6 +102,8 @@ struct WeightContext {
   AgentEfforts performer, target;
   Vec3 target_eye, target_chest, performer_shoulder;
   std::optional<Vec3> object_position;
+  /// The target's cumulative maps per level 0..3 (the evaluator's copies).
+  std::array<const Bitset*, perspective::kMapLevels> target_see{}, target_reach{};
 };
 /// A criterion maps a candidate cell centre to a score in [0, 1] (higher = preferred).
 using Criterion = std::function<double(const WeightContext&, std::size_t cell, const Vec3& p_W)>;
@@ -147,13 +150,16 @@ class TaskEvaluator {
   const TaskLibrary& library() const { return library_; }
 
  private:
+  /// The engine's cumulative map (reach: union of the hands), kept once per (agent, ability, level).
+  const Bitset& baseMap(AgentId agent, perspective::Ability a, perspective::Effort e);
   const Bitset& constraintMap(const TaskSpec& t, const TaskConstraint& c, AgentId agent, perspective::Effort e,
                               std::optional<EntityId> object);
   const perspective::PerspectiveEngine& engine_;
   const TaskLibrary& library_;
   TaskParams params_;
   Bitset free_, support_;
-  std::map<std::tuple<int, int, int, int>, Bitset> grown_;  ///< (agent, ability, effort, radius mm)
+  std::map<std::tuple<int, int, int, int>, Bitset> grown_;  ///< (agent, ability, effort, ±radius mm)
+  std::map<std::tuple<int, int, int>, Bitset> base_;        ///< (agent, ability, level)
 };
 
 /// The step index's efforts: see = k, reach = min(k + 1, Whole_Body).
