@@ -11,7 +11,7 @@ manava_test(affordance_test
   SOURCES test/object_database_test.cpp
   DEPS manava::affordance)
 manava_test(affordance_tasks_test
-  SOURCES test/tasks_test.cpp
+  SOURCES test/tasks_test.cpp test/agent_affordances_test.cpp
   DEPS manava::affordance
   LABELS scenario)
 manava_test(affordance_cli_test

@@ -60,9 +60,11 @@ bool withinArmLength(const perspective::PerspectiveEngine& e, AgentId a, Effort 
   const double half_diag = 0.5 * std::sqrt(3.0) * e.grid().cell();
   for (const auto& st : e.agent(a).states) {
     if (st.spec->ability != Ability::kReach || st.spec->level > lvl) continue;
-    for (std::size_t h = 0; h < st.p_WS_steps.size(); ++h)
-      for (const Vec3& s : st.p_WS_steps[h])
-        if ((p - s).norm() <= agent.model->semantics.arms[h].reach_length * e.params().reach_scale + half_diag + 1e-9)
+    // p_WS_steps[step][arm]: the shoulder of every arm at every swept step.
+    for (const auto& step : st.p_WS_steps)
+      for (std::size_t h = 0; h < step.size(); ++h)
+        if ((p - step[h]).norm() <=
+            agent.model->semantics.arms[h].reach_length * e.params().reach_scale + half_diag + 1e-9)
           return true;
   }
   return false;

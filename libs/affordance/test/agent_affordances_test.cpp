@@ -1,0 +1,174 @@
+// Agent–object, object–agent and agent–location affordances: S10 (the box top is a put-onto
+// support for the middle human at Arm), S11 (the waste bin is a container with put-into places),
+// take / point / carry on the default scene, move-to and point-to. Places are re-checked against
+// the reach geometry (arm length from a swept shoulder point), not the map that produced them.
+#include "manava/affordance/agent_affordances.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "manava/world/scene_loader.h"
+#include "manava_build_paths.h"
+
+namespace manava::affordance {
+namespace {
+
+using perspective::Ability;
+using perspective::Effort;
+
+struct Fixture {
+  world::Scene scene;
+  std::unique_ptr<perspective::PerspectiveEngine> engine;
+  explicit Fixture(const std::string& file)
+      : scene(world::loadScene(std::string(MANAVA_DATA_DIR) + "/scenes/" + file)) {
+    engine = std::make_unique<perspective::PerspectiveEngine>(scene);
+    engine->computeAll();
+  }
+};
+
+bool withinArmLength(const perspective::PerspectiveEngine& e, AgentId a, Effort lvl, const Vec3& p) {
+  const auto& agent = e.scene().agent(a);
+  const double half_diag = 0.5 * std::sqrt(3.0) * e.grid().cell();
+  for (const auto& st : e.agent(a).states) {
+    if (st.spec->ability != Ability::kReach || st.spec->level > lvl) continue;
+    // p_WS_steps[step][arm]: the shoulder of every arm at every swept step.
+    for (const auto& step : st.p_WS_steps)
+      for (std::size_t h = 0; h < step.size(); ++h)
+        if ((p - step[h]).norm() <=
+            agent.model->semantics.arms[h].reach_length * e.params().reach_scale + half_diag + 1e-9)
+          return true;
+  }
+  return false;
+}
+
+const PlaceAffordance* placeOf(const AgentAffordances& a, EntityId e, bool into) {
+  for (const auto& p : a.places)
+    if (p.entity == e && p.into == into) return &p;
+  return nullptr;
+}
+
+std::filesystem::path cacheDir() { return std::filesystem::temp_directory_path() / "manava_affordance_agent_test"; }
+
+// The standing human of the scene is 0.35 m from the table edge (shoulder 0.7 m above its top): the
+// box top and the table top are detected as supports, reached with Arm_Torso (the thesis: Arm).
+TEST(ObjectAgent, S10BoxTopIsAPutOntoPlaceForTheMiddleHuman) {
+  Fixture f("s10-fig5.4-put-onto.yaml");
+  const AgentId human = *f.scene.findAgent("human");
+  const EntityId box = *f.scene.findEntity("box"), table = *f.scene.findEntity("table");
+  ObjectDatabase db(cacheDir(), MANAVA_DATA_DIR);
+  const AgentAffordances a = agentAffordances(*f.engine, db, human);
+  for (EntityId e : {box, table}) {
+    const PlaceAffordance* p = placeOf(a, e, false);
+    ASSERT_NE(p, nullptr) << f.scene.entity(e).name;
+    std::printf("S10 %s: %zu put-onto places at %s\n", f.scene.entity(e).name.c_str(), p->cells,
+                f.engine->hierarchy().name(Ability::kReach, p->effort).c_str());
+    EXPECT_LE(p->effort, Effort::kLimbTorso) << f.scene.entity(e).name;
+    EXPECT_GT(p->cells, 0u);
+    // Every place: a support cell of that entity, just above its top, within arm's length.
+    const Aabb top = f.scene.entityAabb(e);
+    p->places.forEach([&](std::size_t c) {
+      const Vec3 x = f.engine->grid().center(c);
+      EXPECT_EQ(f.engine->grid().supportOwner(c), static_cast<std::int32_t>(e.value()));
+      EXPECT_NEAR(x.z(), top.max.z(), f.engine->grid().cell());
+      EXPECT_TRUE(withinArmLength(*f.engine, human, p->effort, x));
+    });
+  }
+  // The box is not a container: no put-into places.
+  EXPECT_EQ(placeOf(a, box, true), nullptr);
+}
+
+// S11: the waste bin (0.35 m high, 0.3 m wide) is detected as a container (open-side cells at its
+// rim). The scene's standing human, 0.45 m from its rim with the shoulder 1.1 m above it, cannot
+// reach into it at any maintained effort — checked against the arm length from every swept
+// shoulder point. With the bin on the table top in front of the human it offers put-into places.
+TEST(ObjectAgent, S11TrashbinIsAContainerWithPutIntoPlaces) {
+  {
+    Fixture f("s11-fig5.5-trashbin.yaml");
+    const AgentId human = *f.scene.findAgent("human");
+    const EntityId bin = *f.scene.findEntity("trashbin");
+    ASSERT_TRUE(f.engine->grid().openSideCellsOf(bin).any());
+    ObjectDatabase db(cacheDir(), MANAVA_DATA_DIR);
+    const AgentAffordances a = agentAffordances(*f.engine, db, human);
+    const PlaceAffordance* into = placeOf(a, bin, true);
+    ASSERT_NE(into, nullptr);
+    EXPECT_EQ(into->cells, 0u);
+    f.engine->grid().openSideCellsOf(bin).forEach([&](std::size_t c) {
+      EXPECT_FALSE(withinArmLength(*f.engine, human, Effort::kWholeBody, f.engine->grid().center(c)));
+    });
+  }
+  world::Scene scene = world::loadScene(std::string(MANAVA_DATA_DIR) + "/scenes/s11-fig5.5-trashbin.yaml");
+  const EntityId bin = *scene.findEntity("trashbin");
+  const AgentId human = *scene.findAgent("human");
+  scene.setEntityPose(bin, makePose(Vec3(0.0, 0.8, 0.73)));
+  scene.setAgentBase(human, makePose(Vec3(0.55, 0.8, 0.0), Vec3(0, 0, kPi)));
+  perspective::PerspectiveEngine engine(scene);
+  engine.computeAll();
+  ObjectDatabase db(cacheDir(), MANAVA_DATA_DIR);
+  const AgentAffordances a = agentAffordances(engine, db, human);
+  const PlaceAffordance* into = placeOf(a, bin, true);
+  ASSERT_NE(into, nullptr);
+  std::printf("S11 (bin on the table): %zu put-into places at %s\n", into->cells,
+              engine.hierarchy().name(Ability::kReach, into->effort).c_str());
+  EXPECT_LE(into->effort, Effort::kLimbTorso);
+  EXPECT_GT(into->cells, 0u);
+  const Aabb box = scene.entityAabb(bin);
+  into->places.forEach([&](std::size_t c) {
+    const Vec3 x = engine.grid().center(c);
+    EXPECT_TRUE(x.x() > box.min.x() && x.x() < box.max.x() && x.y() > box.min.y() && x.y() < box.max.y());
+    EXPECT_TRUE(withinArmLength(engine, human, into->effort, x));
+  });
+}
+
+TEST(AgentObject, TakePointCarryOnTheDefaultScene) {
+  Fixture f("table-two-humans-pr2.yaml");
+  ObjectDatabase db(cacheDir(), MANAVA_DATA_DIR);
+  const AgentId pr2 = *f.scene.findAgent("pr2");
+  const AgentAffordances a = agentAffordances(*f.engine, db, pr2);
+  const EntityId bottle = *f.scene.findEntity("bottle"), box = *f.scene.findEntity("box");
+  const ObjectAffordance* b = nullptr;
+  const ObjectAffordance* x = nullptr;
+  for (const auto& o : a.objects) {
+    if (o.object == bottle) b = &o;
+    if (o.object == box) x = &o;
+  }
+  ASSERT_TRUE(b && x);
+  // The bottle stands on the table within the PR2's reach: a grasp that misses the table exists.
+  EXPECT_GT(b->grasps, 0);
+  ASSERT_GE(b->grasp, 0);
+  EXPECT_EQ(b->take, b->see <= Effort::kWholeBody && b->reach <= Effort::kWholeBody);
+  // The witness grasp does not go through the table: its hand boxes stay above the table top.
+  const auto& props = db.get(f.scene.entity(bottle).shape, "pr2", f.scene.name + ".bottle");
+  const HandModel& hand = db.hand("pr2");
+  const Grasp& g = props.grasps[static_cast<std::size_t>(b->grasp)];
+  const double table_top = f.scene.entityAabb(*f.scene.findEntity("table")).max.z();
+  for (const auto& hb : handBoxes(hand, hand.modes[0], g.opening, g.depth))
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 s((k & 1) ? 0.5 : -0.5, (k & 2) ? 0.5 : -0.5, (k & 4) ? 0.5 : -0.5);
+      const Vec3 p = f.scene.entity(bottle).X_WE * g.X_OG * hb.X_GB * Vec3(s.cwiseProduct(hb.size));
+      EXPECT_GT(p.z(), table_top - 1e-6);
+    }
+  EXPECT_TRUE(b->carry);  // weight 0 (not given) within the PR2's 1.8 kg
+  // The box (0.25 x 0.2 x 0.25 m) is wider than the PR2 gripper opens: no grasp, no take, no carry.
+  EXPECT_EQ(x->grasps, 0);
+  EXPECT_FALSE(x->take);
+  EXPECT_FALSE(x->carry);
+  EXPECT_TRUE(x->point);
+}
+
+TEST(AgentLocation, MoveToAndPointTo) {
+  Fixture f("table-two-humans-pr2.yaml");
+  const AgentId pr2 = *f.scene.findAgent("pr2");
+  // A free floor spot beside the PR2 is reachable; a spot under the table is not (collision).
+  const auto near = floorPath(*f.engine, pr2, Vec3(-1.0, -0.8, 0.0));
+  ASSERT_TRUE(near.has_value());
+  EXPECT_GE(*near, 0.8 - 1e-9);  // at least the straight-line distance
+  EXPECT_FALSE(floorPath(*f.engine, pr2, Vec3(0.0, 0.0, 0.0)).has_value());
+  // Pointing at the table's middle is not blocked; at a point inside the table it is.
+  EXPECT_TRUE(lineFree(*f.engine, pr2, Vec3(-0.3, 0.0, 0.8)));
+  EXPECT_FALSE(lineFree(*f.engine, pr2, Vec3(0.3, 0.0, 0.3)));
+}
+
+}  // namespace
+}  // namespace manava::affordance
