@@ -5,7 +5,9 @@ set(MANAVA_CLI_FILES_perspective cmd_perspective.cpp cmd_bench_perspective.cpp c
 set(MANAVA_CLI_FILES_situation cmd_facts.cpp cmd_bench_situation.cpp cmd_demo_situation.cpp)
 set(MANAVA_CLI_FILES_navigation cmd_navigate.cpp cmd_bench_navigation.cpp cmd_demo_navigation.cpp)
 set(MANAVA_CLI_FILES_guide cmd_guide.cpp cmd_bench_guide.cpp cmd_demo_guide.cpp)
-foreach(layer perspective situation navigation guide)
+set(MANAVA_CLI_FILES_affordance cmd_affordances.cpp cmd_grasps.cpp cmd_bench_affordance.cpp)
+# Every layer with CLI files (the list the loop below walks): add a new layer here.
+foreach(layer perspective situation affordance manipulation navigation guide)
   if(NOT TARGET manava_${layer})
     foreach(f ${MANAVA_CLI_FILES_${layer}})
       list(REMOVE_ITEM MANAVA_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})
