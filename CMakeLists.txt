@@ -53,6 +53,10 @@ foreach(layer core world perspective situation affordance manipulation navigatio
     add_subdirectory(libs/${layer})
   endif()
 endforeach()
+# The browser viewer needs the 3D and navigation layers; left out with them.
+if(TARGET manava_perspective AND TARGET manava_navigation)
+  add_subdirectory(apps/viewer)
+endif()
 add_subdirectory(apps/manava)
 manava_write_build_paths()
 if(MANAVA_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)

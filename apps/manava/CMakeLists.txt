@@ -4,7 +4,8 @@ file(GLOB MANAVA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 set(MANAVA_CLI_FILES_perspective cmd_perspective.cpp cmd_bench_perspective.cpp cmd_demo_perspective.cpp)
 set(MANAVA_CLI_FILES_navigation cmd_navigate.cpp cmd_bench_navigation.cpp cmd_demo_navigation.cpp)
 set(MANAVA_CLI_FILES_guide cmd_guide.cpp cmd_bench_guide.cpp cmd_demo_guide.cpp)
-foreach(layer perspective navigation guide)
+set(MANAVA_CLI_FILES_viewer cmd_view.cpp)
+foreach(layer perspective navigation guide viewer)
   if(NOT TARGET manava_${layer})
     foreach(f ${MANAVA_CLI_FILES_${layer}})
       list(REMOVE_ITEM MANAVA_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})
@@ -22,8 +23,16 @@ foreach(layer world perspective situation affordance manipulation navigation gui
   endif()
 endforeach()
 
+if(TARGET manava_viewer)
+  target_link_libraries(manava PRIVATE manava::viewer)
+  target_compile_definitions(manava PRIVATE MANAVA_HAS_VIEWER=1)
+endif()
+
 # End-to-end tests of the binary: exit codes, outputs, no partial files.
 manava_test(cli_test SOURCES test/cli_test.cpp DEPS manava::core nlohmann_json::nlohmann_json LABELS unit)
 if(TARGET cli_test)
   add_dependencies(cli_test manava)
+  if(TARGET manava_viewer)
+    target_compile_definitions(cli_test PRIVATE MANAVA_HAS_VIEWER_TEST=1)
+  endif()
 endif()

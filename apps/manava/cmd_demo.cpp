@@ -1,5 +1,6 @@
 // `manava demo [--out DIR] [--scene FILE]`: runs every registered demo section on the default scene,
-// prints them, and writes DIR/demo.json and DIR/report.md (atomically).
+// prints them, and writes DIR/demo.json, DIR/report.md and the self-contained DIR/report.html
+// (atomically).
 #include <algorithm>
 #include <cstdio>
 
@@ -7,6 +8,10 @@
 #include "demo_registry.h"
 #include "manava/core/file_io.h"
 #include "manava/core/version.h"
+#ifdef MANAVA_HAS_VIEWER
+#include "manava/viewer/page.h"
+#include "manava/viewer/view_data.h"
+#endif
 #include "manava/world/scene_loader.h"
 #include "manava/world/scene_report.h"
 
@@ -21,14 +26,31 @@ const std::vector<DemoSectionSpec>& demoSections() { return registry<DemoSection
 namespace {
 
 DemoSection sceneSection(const DemoContext& ctx) {
-  return {"Scene", world::sceneSummary(ctx.scene), world::sceneToJson(ctx.scene)};
+  DemoSection s{"Scene", world::sceneSummary(ctx.scene), world::sceneToJson(ctx.scene)};
+#ifdef MANAVA_HAS_VIEWER
+  s.view["scene"] = viewer::sceneView(ctx.scene);
+#endif
+  return s;
+}
+
+/// Adds one section's part to report.html's view document: runs, maps and timings accumulate.
+void mergeView(nlohmann::json& view, nlohmann::json part) {
+  for (auto& [key, value] : part.items()) {
+    if (key == "runs" || key == "timings") {
+      for (auto& x : value) view[key].push_back(std::move(x));
+    } else if (key == "maps") {
+      for (auto& [name, m] : value.items()) view["maps"][name] = std::move(m);
+    } else {
+      view[key] = std::move(value);
+    }
+  }
 }
 MANAVA_DEMO_SECTION("scene", 0, sceneSection);
 
 Runner setupDemo(CLI::App& sub) {
   auto out = std::make_shared<std::string>("manava-demo");
   auto scene_file = std::make_shared<std::string>(world::defaultScenePath().string());
-  sub.add_option("--out", *out, "output folder for demo.json and report.md")->capture_default_str();
+  sub.add_option("--out", *out, "output folder for demo.json, report.md and report.html")->capture_default_str();
   sub.add_option("--scene", *scene_file, "scene to run on (default: the bundled two-humans-and-PR2 table)");
   auto as_json = std::make_shared<bool>(false);
   sub.add_flag("--json", *as_json, "print demo.json to stdout instead of the text report");
@@ -39,6 +61,8 @@ Runner setupDemo(CLI::App& sub) {
     nlohmann::json json{{"version", kVersion}, {"scene_file", *scene_file}, {"sections", nlohmann::json::object()}};
     std::string report = "# manava demo\n\nScene file: `" + *scene_file + "`\n";
     const DemoContext ctx{scene, *out};
+    nlohmann::json view{{"title", "manava demo: " + scene.name}, {"runs", nlohmann::json::array()}};
+    nlohmann::json report_sections = nlohmann::json::array();
     for (const auto& spec : sections) {
       DemoSection s = spec.run(ctx);
       if (!*as_json) {
@@ -47,14 +71,26 @@ Runner setupDemo(CLI::App& sub) {
       }
       report += "\n## " + s.title + "\n\n```\n" + s.text + "```\n";
       json["sections"][spec.key] = std::move(s.json);
+      report_sections.push_back({{"title", s.title}, {"text", s.text}});
+      mergeView(view, std::move(s.view));
     }
     // Written only after every section succeeded: a failing run leaves no partial output.
     writeFileAtomic(std::filesystem::path(*out) / "demo.json", json.dump(2) + "\n");
     writeFileAtomic(std::filesystem::path(*out) / "report.md", report);
+#ifdef MANAVA_HAS_VIEWER
+    view["report"] = {{"sections", std::move(report_sections)},
+                      {"timings", view.value("timings", nlohmann::json::array())}};
+    view.erase("timings");
+    writeFileAtomic(std::filesystem::path(*out) / "report.html",
+                    viewer::selfContainedHtml(view, view["title"].get<std::string>()));
+    const char* html = ", report.html";
+#else
+    const char* html = "";
+#endif
     if (*as_json) {
       std::printf("%s\n", json.dump(2).c_str());
     } else {
-      std::printf("wrote %s/demo.json and %s/report.md\n", out->c_str(), out->c_str());
+      std::printf("wrote %s/demo.json, %s/report.md%s\n", out->c_str(), out->c_str(), html);
     }
     return 0;
   };

@@ -8,6 +8,10 @@
 #include "demo_registry.h"
 #include "manava/core/file_io.h"
 #include "manava/guide/guide_run.h"
+#ifdef MANAVA_HAS_VIEWER
+#include "manava/navigation/structure.h"
+#include "manava/viewer/view_data.h"
+#endif
 
 namespace manava::cli {
 namespace {
@@ -40,6 +44,18 @@ DemoSection guideSection(const DemoContext& ctx) {
                               {"svg", svg},
                               {"states", j["states"]},
                               {"metrics", j["metrics"]}});
+#ifdef MANAVA_HAS_VIEWER
+    const std::string map_key = real ? "laas" : "synthetic_hall";
+    if (!s.view["maps"].contains(map_key))
+      s.view["maps"][map_key] = viewer::mapView(sc->map, navigation::buildStructure(sc->map));
+    nlohmann::json v = viewer::runView("guide — " + person, "guide", run.sim, map_key);
+    v["planner"] = "guide";
+    v["states"] = j["states"];
+    v["metrics"] = j["metrics"];
+    v["path"] = nlohmann::json::array();
+    for (const Vec2& q : run.route_M) v["path"].push_back({q.x(), q.y()});
+    s.view["runs"].push_back(std::move(v));
+#endif
   }
   s.text = text;
   return s;

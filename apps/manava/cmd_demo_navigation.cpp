@@ -9,6 +9,9 @@
 #include "manava/core/file_io.h"
 #include "manava/navigation/scenarios.h"
 #include "manava/navigation/svg.h"
+#ifdef MANAVA_HAS_VIEWER
+#include "manava/viewer/view_data.h"
+#endif
 
 namespace manava::cli {
 namespace {
@@ -45,6 +48,13 @@ DemoSection navigationSection(const DemoContext& ctx) {
                         renderSvg(scenario->map, run.structure, rules, &run.sim, run.sim.last_path_M));
         j["svg"] = svg;
       }
+#ifdef MANAVA_HAS_VIEWER
+      if (!s.view["maps"].contains(name)) s.view["maps"][name] = viewer::mapView(scenario->map, run.structure);
+      nlohmann::json v = viewer::runView(name + " — " + toString(kind), "navigation", run.sim, name);
+      v["planner"] = toString(kind);
+      v["metrics"] = j;
+      s.view["runs"].push_back(std::move(v));
+#endif
       s.json["runs"].push_back(std::move(j));
     }
   }

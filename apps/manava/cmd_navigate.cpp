@@ -106,6 +106,16 @@ MANAVA_COMMAND(
         j["seed"] = o->seed;
         j["path"] = nlohmann::json::array();
         for (const auto& sm : r.sim.robot) j["path"].push_back({{"x", sm.p_M.x()}, {"y", sm.p_M.y()}, {"t", sm.t_s}});
+        j["map"] = o->map;  // so `manava view --run` finds the map without --map
+        j["people"] = nlohmann::json::array();
+        for (std::size_t i = 0; i < r.sim.people.size(); ++i) {
+          nlohmann::json samples = nlohmann::json::array();
+          for (const auto& sm : r.sim.people[i])
+            samples.push_back({{"t", sm.t_s}, {"x", sm.p_M.x()}, {"y", sm.p_M.y()}, {"active", sm.active}});
+          j["people"].push_back({{"id", i < r.sim.person_ids.size() ? r.sim.person_ids[i] : static_cast<int>(i)},
+                                 {"radius", i < r.sim.person_radii.size() ? r.sim.person_radii[i] : 0.25},
+                                 {"samples", std::move(samples)}});
+        }
         for (const auto& [k, v] : metricFields(r.metrics)) j["metrics"][k] = v;
         j["metrics"]["success"] = r.metrics.success;
         j["events"] = nlohmann::json::array();

@@ -25,6 +25,9 @@ struct DemoSection {
   std::string title;
   std::string text;     ///< printed and copied into report.md
   nlohmann::json json;  ///< stored under demo.json["sections"][key]
+  /// Parts of report.html's view document (docs/viewer.md): "scene", "perspective", "runs" (appended
+  /// in section order), "timings" (appended). Not written to demo.json.
+  nlohmann::json view = nlohmann::json::object();
 };
 
 struct DemoSectionSpec {

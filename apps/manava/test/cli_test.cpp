@@ -94,6 +94,9 @@ TEST(Cli, DemoWritesJsonAndReport) {
   ASSERT_EQ(r.code, 0) << r.out;
   ASSERT_TRUE(fs::exists(out / "demo.json"));
   ASSERT_TRUE(fs::exists(out / "report.md"));
+#ifdef MANAVA_HAS_VIEWER_TEST
+  ASSERT_TRUE(fs::exists(out / "report.html"));
+#endif
   const auto j = nlohmann::json::parse(manava::readTextFile(out / "demo.json"));
   EXPECT_EQ(j["sections"]["scene"]["name"], "table-two-humans-pr2");
   if (j["sections"].contains("perspective")) {
@@ -118,6 +121,7 @@ TEST(Cli, DemoOnBadSceneWritesNothing) {
   EXPECT_EQ(r.code, 2);
   EXPECT_FALSE(fs::exists(out / "demo.json"));
   EXPECT_FALSE(fs::exists(out / "report.md"));
+  EXPECT_FALSE(fs::exists(out / "report.html"));
 }
 
 }  // namespace
