@@ -50,7 +50,7 @@ nlohmann::json runViews(const ViewOptions& o, nlohmann::json& maps) {
 }
 
 nlohmann::json viewDocument(const ViewOptions& o) {
-  const world::Scene scene = world::loadScene(o.scene);
+  world::Scene scene = world::loadScene(o.scene);
   perspective::PerspectiveEngine engine(scene);
   engine.computeAll();
   nlohmann::json view{{"title", "manava view: " + scene.name},
@@ -60,7 +60,10 @@ nlohmann::json viewDocument(const ViewOptions& o) {
   view["runs"] = runViews(o, view["maps"]);
   if (!o.facts.empty()) view["facts"] = viewer::readJsonFile(o.facts);
   if (!o.affordances.empty()) view["affordances"] = viewer::readJsonFile(o.affordances);
-  if (!o.plan.empty()) view["plan"] = viewer::readJsonFile(o.plan);
+  if (!o.plan.empty()) {
+    view["plan"] = viewer::readJsonFile(o.plan);
+    view["plan_view"] = viewer::planView(scene, view["plan"]);  // after the maps: moves the robot
+  }
   return view;
 }
 

@@ -233,6 +233,74 @@ nlohmann::json runViewFromJson(const nlohmann::json& run, const std::string& sou
   return v;
 }
 
+namespace {
+
+const nlohmann::json* firstOf(const nlohmann::json& o, std::initializer_list<const char*> keys) {
+  for (const char* k : keys)
+    if (o.is_object() && o.contains(k)) return &o[k];
+  return nullptr;
+}
+
+/// One trajectory posed frame by frame, or a reason why not.
+std::string poseTrajectory(world::Scene& scene, const nlohmann::json& t, nlohmann::json& out) {
+  const auto* agent = firstOf(t, {"agent", "robot"});
+  const auto* names = firstOf(t, {"joint_names", "joints"});
+  const auto* points = firstOf(t, {"waypoints", "points"});
+  if (!agent || !agent->is_string()) return "no agent/robot id";
+  const auto id = scene.findAgent(agent->get<std::string>());
+  if (!id) return "agent '" + agent->get<std::string>() + "' is not in the scene";
+  if (!names || !names->is_array() || !points || !points->is_array()) return "no joint_names and waypoints";
+  const world::Entity& entity = scene.entity(scene.agent(*id).entity);
+  out["agent"] = entity.name;
+  out["times"] = nlohmann::json::array();
+  out["frames"] = nlohmann::json::array();
+  for (const auto& w : *points) {
+    const auto* q = firstOf(w, {"q", "positions"});
+    const auto* t_s = firstOf(w, {"t", "time", "time_from_start"});
+    if (!q || !q->is_array() || q->size() != names->size()) return "a waypoint's q does not match joint_names";
+    for (std::size_t j = 0; j < names->size(); ++j) {
+      if (!(*q)[j].is_number()) return "a joint value is not a number";
+      if (!scene.setAgentJoint(*id, (*names)[j].get<std::string>(), (*q)[j].get<double>()))
+        return "joint '" + (*names)[j].get<std::string>() + "' is not a movable joint of " + entity.name;
+    }
+    nlohmann::json frame = nlohmann::json::array();
+    const auto [first, count] = scene.bodyRange(scene.agent(*id).entity);
+    for (std::size_t b = first; b < first + count; ++b) {
+      const world::Body& body = scene.bodies()[b];
+      const Quat r(body.X_WG.rotation());
+      frame.push_back({{"entity", entity.name},
+                       {"link", scene.agent(*id).model->kinematics.links.at(static_cast<std::size_t>(body.link)).name},
+                       {"p", vec(body.X_WG.translation())},
+                       {"q", {round4(r.x()), round4(r.y()), round4(r.z()), round4(r.w())}}});
+    }
+    out["times"].push_back(t_s && t_s->is_number() ? t_s->get<double>() : static_cast<double>(out["times"].size()));
+    out["frames"].push_back(std::move(frame));
+  }
+  return "";
+}
+
+}  // namespace
+
+nlohmann::json planView(world::Scene& scene, const nlohmann::json& plan) {
+  nlohmann::json v{{"trajectories", nlohmann::json::array()}, {"skipped", nlohmann::json::array()}};
+  const auto* list = firstOf(plan, {"trajectories"});
+  if (!list || !list->is_array()) return v;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const auto& t = (*list)[i];
+    const std::string name = t.is_object() && t.contains("name") && t["name"].is_string()
+                                 ? t["name"].get<std::string>()
+                                 : "trajectory " + std::to_string(i);
+    nlohmann::json posed{{"name", name}};
+    const std::string why = poseTrajectory(scene, t, posed);
+    if (why.empty()) {
+      v["trajectories"].push_back(std::move(posed));
+    } else {
+      v["skipped"].push_back({{"name", name}, {"reason", why}});
+    }
+  }
+  return v;
+}
+
 nlohmann::json readJsonFile(const std::filesystem::path& file) {
   const std::string text = readTextFile(file);
   try {

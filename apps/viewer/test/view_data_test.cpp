@@ -153,6 +153,41 @@ TEST(RunViewFromJson, ReadsNavigateAndGuideRunsAndRefusesOthers) {
   }
 }
 
+nlohmann::json linkPose(const nlohmann::json& frame, const std::string& link) {
+  for (const auto& b : frame)
+    if (b["link"] == link) return b["p"];
+  return nullptr;
+}
+
+TEST(PlanView, PosesTheRobotAlongItsWaypointsAndSaysWhyATrajectoryIsSkipped) {
+  world::Scene scene = world::loadScene(world::defaultScenePath());
+  const nlohmann::json plan = nlohmann::json::parse(R"({"trajectories": [
+    {"name": "swing", "agent": "pr2", "joint_names": ["r_shoulder_pan"],
+     "waypoints": [{"t": 0.0, "q": [-0.5]}, {"t": 1.5, "q": [0.5]}]},
+    {"name": "ghost", "agent": "nobody", "joint_names": ["x"], "waypoints": []},
+    {"name": "bad joint", "agent": "pr2", "joint_names": ["no_such_joint"], "waypoints": [{"t": 0, "q": [1]}]}]})");
+  const nlohmann::json v = planView(scene, plan);
+  ASSERT_EQ(v["trajectories"].size(), 1u);
+  const auto& t = v["trajectories"][0];
+  EXPECT_EQ(t["times"], nlohmann::json::parse("[0.0, 1.5]"));
+  ASSERT_EQ(t["frames"].size(), 2u);
+  // The base does not move; the right palm swings (1 rad about the shoulder): its distance to the
+  // shoulder-pan axis is kept while its position changes.
+  const auto base0 = linkPose(t["frames"][0], "base_link");
+  ASSERT_FALSE(base0.is_null());
+  EXPECT_EQ(base0, linkPose(t["frames"][1], "base_link"));
+  const auto a = linkPose(t["frames"][0], "r_gripper_palm_link");
+  const auto b = linkPose(t["frames"][1], "r_gripper_palm_link");
+  const auto s = linkPose(t["frames"][0], "r_shoulder_pan_link");
+  ASSERT_FALSE(a.is_null());
+  const Vec3 pa(a[0], a[1], a[2]), pb(b[0], b[1], b[2]), ps(s[0], s[1], s[2]);
+  EXPECT_GT((pa - pb).norm(), 0.2);
+  EXPECT_NEAR((pa - ps).head<2>().norm(), (pb - ps).head<2>().norm(), 0.02);
+  ASSERT_EQ(v["skipped"].size(), 2u);
+  EXPECT_NE(v["skipped"][0]["reason"].get<std::string>().find("nobody"), std::string::npos);
+  EXPECT_NE(v["skipped"][1]["reason"].get<std::string>().find("no_such_joint"), std::string::npos);
+}
+
 TEST(ReadJsonFile, NamesTheFileOfABadDocument) {
   const auto file = std::filesystem::temp_directory_path() / "manava_viewer_bad.json";
   writeFileAtomic(file, "{\"a\": [1, 2,");

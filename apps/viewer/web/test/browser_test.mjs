@@ -94,7 +94,17 @@ async function shot(locator, name) {
   return decodePng(buf);
 }
 
-const server = await startServer(['--run', join(work, 'nav.json'), '--run', join(work, 'guide.json'), '--map', hall]);
+// The later layers' documents, in the shapes docs/viewer.md names (their commands land elsewhere).
+const facts = { facts: [
+  { subject: 'human1', predicate: 'can_see', target: 'box', value: true },
+  { subject: 'box', predicate: 'is_on', target: 'table', value: true },
+  { subject: 'human2', predicate: 'can_reach', target: 'bottle', value: false }] };
+const affordances = { candidates: [0, 1, 2, 3, 4].map((i) => ({ xyz: [-0.2 + 0.1 * i, 0.0, 0.8], weight: i / 4, support: 'table' })) };
+const plan = { trajectories: [{ name: 'swing', agent: 'pr2', joint_names: ['r_shoulder_pan', 'r_shoulder_lift'],
+  waypoints: [{ t: 0, q: [-0.6, 0.0] }, { t: 1, q: [0.0, 0.4] }, { t: 2, q: [0.6, 0.8] }] }] };
+for (const [name, doc] of Object.entries({ facts, affordances, plan })) writeFileSync(join(work, `${name}.json`), JSON.stringify(doc));
+const server = await startServer(['--run', join(work, 'nav.json'), '--run', join(work, 'guide.json'), '--map', hall,
+  '--facts', join(work, 'facts.json'), '--affordances', join(work, 'affordances.json'), '--plan', join(work, 'plan.json')]);
 try {
   // --- 1. the served viewer ---
   const { page, errors } = await openPage(server.url);
@@ -144,6 +154,19 @@ try {
     }
   }
 
+  // --- the later layers' panels ---
+  check((await page.locator('#facts-table tbody tr').count()) === (picked ? facts.facts.filter((f) => f.subject === picked || f.target === picked).length : 3),
+    'the facts panel lists the facts about the picked object');
+  check((await page.locator('#affordances-panel tbody tr').count()) === affordances.candidates.length, 'the affordance panel lists every candidate');
+  const beforePlan = await shot(canvas, 'viewer-plan-start.png');
+  await page.$eval('#plan-scrub', (el) => {
+    el.value = '1000';
+    el.dispatchEvent(new Event('input'));
+  });
+  const afterPlan = await shot(canvas, 'viewer-plan-end.png');
+  const moved = differingPixels(beforePlan, afterPlan);
+  check(moved > 300, `scrubbing the plan moves the robot's arm (${moved} pixels)`);
+
   // --- the run view: scrub and play ---
   await page.click('#tab-runs');
   const map = page.locator('#run-map-0');
@@ -182,6 +205,8 @@ try {
   const img = await shot(page.locator('#scene-canvas canvas'), 'report-3d.png');
   const s = pixelStats(img);
   check(s.nonBackground > 0.2 && s.colours > 200, `report.html renders the 3D scene (${(100 * s.nonBackground).toFixed(0)} % off background)`);
+  const absent = await page.locator('#facts-panel, #affordances-panel, #plan-panel').count();
+  check(absent === 0, 'panels of layers without data are hidden');
   await page.click('#tab-runs');
   const runs = await page.locator('#pane-runs .run-card').count();
   const plots = await page.locator('#pane-runs .uplot').count();

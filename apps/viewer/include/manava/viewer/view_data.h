@@ -40,6 +40,13 @@ nlohmann::json runView(const std::string& label, const std::string& kind, const 
 /// metrics), re-shaped as runView() does. @throws InputError naming `source` when it is neither.
 nlohmann::json runViewFromJson(const nlohmann::json& run, const std::string& source, const std::string& map_key);
 
+/// plan_view: the robot posed along each trajectory of a manipulation plan (`manava plan --json`):
+/// {trajectories: [{name, agent, times: [s], frames: [[{entity, link, p, q}, ...] per waypoint]}],
+/// skipped: [{name, reason}]}. Reads trajectories[] with `agent` (or `robot`), `joint_names` (or
+/// `joints`) and `waypoints` (or `points`) of {`t` (or `time`), `q` (or `positions`)}; poses through
+/// the world's forward kinematics (Scene::setAgentJoint). Leaves `scene` at the last waypoint.
+nlohmann::json planView(world::Scene& scene, const nlohmann::json& plan);
+
 /// Reads an optional JSON input (facts, affordances, plan, run). @throws InputError naming the file
 /// and the parser's position when it is not JSON.
 nlohmann::json readJsonFile(const std::filesystem::path& file);
