@@ -43,8 +43,8 @@ nlohmann::json runViews(const ViewOptions& o, nlohmann::json& maps) {
       throw InputError(
           InputIssue{{file, 0, 0}, "--map", "the run's map YAML (this RUN.json names no \"map\")", "nothing"});
     }
+    runs.push_back(viewer::runViewFromJson(run, file, map));  // refuses a non-run before the map loads
     if (!maps.contains(map)) maps[map] = mapViewOf(map);
-    runs.push_back(viewer::runViewFromJson(run, file, map));
   }
   return runs;
 }

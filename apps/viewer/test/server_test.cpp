@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -232,6 +233,37 @@ TEST(ViewProcess, ServesThePageAndExitsCleanlyOnSigtermAndSigint) {
     EXPECT_EQ(waitExit(pid, 10.0), 0) << "signal " << sig;
     EXPECT_EQ(rawRequest(port, get("/")), "<connect failed>");
   }
+}
+
+/// Runs `manava <args>` and returns its exit code and stderr.
+std::pair<int, std::string> runManava(const std::string& args) {
+  const std::string cmd = std::string(MANAVA_EXE) + " " + args + " 2>&1 >/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string err;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) err += buf;
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
+}
+
+TEST(ViewProcess, BadInputIsExitCodeTwoNamingTheFileAndServesNothing) {
+  const auto dir = std::filesystem::temp_directory_path() / "manava_view_bad";
+  std::filesystem::create_directories(dir);
+  const auto bad = (dir / "facts.json").string();
+  std::ofstream(bad) << "{\"facts\": [";
+  const auto other = (dir / "other.json").string();
+  std::ofstream(other) << "{\"facts\": []}";
+  const auto html = (dir / "out.html").string();
+  for (const auto& [args, file] :
+       std::vector<std::pair<std::string, std::string>>{{"--facts " + bad, bad},
+                                                        {"--run " + other + " --map x.yaml", other},
+                                                        {"--run " + dir.string() + "/none.json", "none.json"}}) {
+    const auto [code, err] = runManava("view --port 0 --html " + html + " " + args);
+    EXPECT_EQ(code, 2) << args << "\n" << err;
+    EXPECT_NE(err.find(file), std::string::npos) << err;
+    EXPECT_FALSE(std::filesystem::exists(html));
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

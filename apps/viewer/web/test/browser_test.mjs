@@ -132,6 +132,27 @@ try {
   const off = await shot(canvas, 'viewer-reach-off.png');
   check(differingPixels(base, off) < 50, 'toggling it off restores the picture');
 
+  // Every map of every agent at once: frame time on the CPU rasteriser (reported, not asserted).
+  const perf = await page.evaluate(() => {
+    const s3 = window.__manava.scene3d;
+    for (const key of s3.layers.keys()) s3.enabled.add(key);
+    s3.setLevel(3, false);
+    const gl = s3.renderer.getContext();
+    const px = new Uint8Array(4);
+    s3.render(); // warm-up (buffers uploaded, shaders compiled)
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const t = performance.now();
+    s3.render();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px); // waits for the frame
+    const ms = performance.now() - t;
+    const cells = s3.visibleCells();
+    s3.enabled.clear();
+    s3.applyLayers();
+    return { cells, ms };
+  });
+  console.log(`info every map shown: ${perf.cells} cells, ${perf.ms.toFixed(1)} ms per frame (SwiftShader, CPU)`);
+  check(perf.cells > 200000, `all maps together exceed 200k cells (${perf.cells})`);
+
   // Click each object at its projected centre until one is picked (a nearer body may cover one).
   let picked = null;
   for (const o of view.perspective.agents[0].objects) {
