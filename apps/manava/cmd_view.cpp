@@ -79,6 +79,8 @@ Runner setupView(CLI::App& sub) {
   sub.add_flag("--open", o->open, "open the page in the desktop's browser (xdg-open)");
   sub.add_option("--html", o->html, "write a self-contained page to this file instead of serving");
   return [o]() {
+    // Before any worker thread exists: a stop signal must reach runUntilSignal's sigwait.
+    if (o->html.empty()) viewer::ViewServer::blockStopSignals();
     const nlohmann::json view = viewDocument(*o);
     if (!o->html.empty()) {
       writeFileAtomic(o->html, viewer::selfContainedHtml(view, view["title"].get<std::string>()));

@@ -49,6 +49,12 @@ class ViewServer {
   /// work happens inside a signal handler. @returns the signal number, or 0 when stopped otherwise.
   int runUntilSignal();
 
+  /// Blocks SIGINT and SIGTERM in the calling thread and so in every thread it starts afterwards
+  /// (TBB/Embree workers among them). Call it first thing in main's thread before serving, or a
+  /// stop signal may land on a worker thread and kill the process instead of reaching
+  /// runUntilSignal's sigwait.
+  static void blockStopSignals();
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
