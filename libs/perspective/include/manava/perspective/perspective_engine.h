@@ -123,7 +123,9 @@ struct PerspectiveTiming {
 struct SceneChange {
   std::vector<EntityId> moved_entities;  ///< objects / furniture whose pose changed
   std::vector<AgentId> moved_agents;     ///< base or any joint changed
-  std::vector<AgentId> head_turned;      ///< only neck joints changed: recompute see-state C only
+  /// Only neck joints changed. Recomputed like a moved agent (every state of that agent: the head
+  /// takes part in the upper-torso sweeps); the other agents see only its cells change.
+  std::vector<AgentId> head_turned;
 };
 
 /// Request options.
