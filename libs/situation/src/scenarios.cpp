@@ -13,6 +13,7 @@
 #include "manava/core/file_io.h"
 #include "manava/core/math.h"
 #include "manava/core/random.h"
+#include "manava/situation/scene_geometry.h"
 #include "manava/world/scene_loader.h"
 
 namespace manava::situation {
@@ -182,6 +183,30 @@ Pose besideHand(const world::Scene& w, const std::string& agent, double radius, 
   return makePose(Vec3(c.x(), c.y(), top + 0.5 * height));
 }
 
+/// A right-arm configuration (roll, pitch, elbow on a 5° grid, forearm bent) that puts the hand ~8 mm from the
+/// agent's own right thigh: a hand resting on the lap (Fig 5.15, "rest on support Human").
+JointMap lapRest(world::Scene& w, const std::string& agent) {
+  const AgentId a = *w.findAgent(agent);
+  const int thigh = w.agent(a).model->kinematics.linkIndex("r_thigh");
+  JointMap best;
+  double best_score = 1e9;
+  for (double roll = -30; roll <= 0; roll += 5)
+    for (double pitch = 10; pitch <= 90; pitch += 5)
+      for (double elbow = 50; elbow <= 120; elbow += 5) {  // forearm forward: not "arm straight down"
+        const JointMap q = {{"r_shoulder_roll", roll}, {"r_shoulder_pitch", pitch}, {"r_elbow", elbow}};
+        setJoints(w, agent, q);
+        double d = 1e9;
+        const auto [first, count] = w.bodyRange(w.agent(a).entity);
+        for (const Vec3& p : handBoxPoints(w, a, 0))
+          for (std::size_t b = first; b < first + count; ++b)
+            if (w.bodies()[b].link == thigh) d = std::min(d, primitiveDistance(*w.bodies()[b].shape, w.bodies()[b].X_WG, p));
+        const double score = std::abs(d - 0.008) + 0.001 * (std::abs(roll) + pitch + elbow) / 10;
+        if (score < best_score) best_score = score, best = q;
+      }
+  setJoints(w, agent, best);
+  return best;
+}
+
 const char* kHeader = "workspace: {min: [-1.5, -1.5, 0.0], max: [1.5, 1.5, 2.5], cell: 0.05}\n";
 
 }  // namespace
@@ -195,9 +220,9 @@ Scenario s14Scenario() {
   std::string objects =
       "objects:\n" + boxLine("sofa", "furniture", Vec3(0.5, 0.36, 0.4), makePose(Vec3(-0.25, 0, 0.2)));
   world::Scene w = parse("name: " + s.name + "\n" + kHeader + objects + agents, s.name);
-  const JointMap box_q = {{"r_shoulder_yaw", -40}, {"r_shoulder_pitch", 45}, {"r_elbow", 30}};
-  const JointMap table_q = {{"r_shoulder_yaw", 20}, {"r_shoulder_pitch", 55}, {"r_elbow", 30}};
-  const JointMap rest_q = {{"r_shoulder_yaw", 0}, {"r_shoulder_pitch", 0}, {"r_elbow", 0}};
+  const JointMap box_q = {{"r_shoulder_yaw", -40}, {"r_shoulder_roll", 0}, {"r_shoulder_pitch", 45}, {"r_elbow", 30}};
+  const JointMap table_q = {{"r_shoulder_yaw", 20}, {"r_shoulder_roll", 0}, {"r_shoulder_pitch", 55}, {"r_elbow", 30}};
+  const JointMap rest_q = {{"r_shoulder_yaw", 0}, {"r_shoulder_roll", 0}, {"r_shoulder_pitch", 0}, {"r_elbow", 0}};
   setJoints(w, "human1", box_q);
   const double box_top = handBottom(w, "human1") - 0.008;
   const Vec3 hb = handPose(w, "human1").translation();
@@ -216,6 +241,11 @@ Scenario s14Scenario() {
 
   world::Scene ref = parse(s.scene_yaml, s.name);
   const auto& sit = ref.agents()[0].model->semantics.postures.at("sitting");
+  JointMap sit_q;
+  for (const auto& [j, v] : sit) sit_q[j] = j == "base_z" ? v : rad2deg(v);
+  setJoints(ref, "human1", sit_q);
+  JointMap lap_q = lapRest(ref, "human1");
+  lap_q["r_shoulder_yaw"] = 0;
   const auto& stand = ref.agents()[0].model->semantics.postures.at("standing");
   auto posture = [](const std::map<std::string, double>& p) {
     JointMap q;
@@ -223,16 +253,19 @@ Scenario s14Scenario() {
     return q;
   };
   Script sc;
-  // Phases 1 s long with at least 1.6 s between them, so each movement ends (t2 after the
-  // smoothed value stops changing) before the next begins.
-  s.marks = {{"sit_start", 1.0},   {"sit_end", 2.0},   {"stand_start", 4.0}, {"stand_end", 5.0},
-             {"box_start", 6.6},   {"box_end", 7.6},   {"table_start", 9.6}, {"table_end", 10.6},
-             {"lift_start", 12.6}, {"lift_end", 13.6}, {"end", 15.5}};
+  // Moves of 1 s (the lap ones 0.5 s) with at least 1.6 s between them, so each ends (t2 after
+  // the smoothed value stops changing) before the next begins.
+  s.marks = {{"sit_start", 1.0},   {"sit_end", 2.0},   {"lap_start", 3.6},    {"lap_end", 4.1},
+             {"unlap_start", 6.1}, {"unlap_end", 6.6}, {"stand_start", 8.2},  {"stand_end", 9.2},
+             {"box_start", 10.8},  {"box_end", 11.8},  {"table_start", 13.8}, {"table_end", 14.8},
+             {"lift_start", 16.8}, {"lift_end", 17.8}, {"end", 19.7}};
   const auto& m = s.marks;
   for (double t : {0.0, m.at("sit_start")}) sc.hold("human1", t, posture(stand));
   for (double t : {m.at("sit_end"), m.at("stand_start")}) sc.hold("human1", t, posture(sit));
   sc.hold("human1", m.at("stand_end"), posture(stand));
-  for (double t : {0.0, m.at("box_start")}) sc.hold("human1", t, rest_q);
+  for (double t : {0.0, m.at("lap_start")}) sc.hold("human1", t, rest_q);
+  for (double t : {m.at("lap_end"), m.at("unlap_start")}) sc.hold("human1", t, lap_q);
+  for (double t : {m.at("unlap_end"), m.at("box_start")}) sc.hold("human1", t, rest_q);
   for (double t : {m.at("box_end"), m.at("table_start")}) sc.hold("human1", t, box_q);
   for (double t : {m.at("table_end"), m.at("lift_start")}) sc.hold("human1", t, table_q);
   JointMap lifted = table_q;

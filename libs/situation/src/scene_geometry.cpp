@@ -167,7 +167,15 @@ SweepHit SceneGeometry::sweep(EntityId e, double dir) const {
 SweepHit SceneGeometry::sweepDown(EntityId e) const { return sweep(e, -1.0); }
 SweepHit SceneGeometry::sweepUp(EntityId e) const { return sweep(e, +1.0); }
 
+double primitiveDistance(const world::Shape& s, const Pose& X_WS, const Vec3& p_W) {
+  return shapeDistance(s, X_WS, p_W, nullptr);
+}
+
 std::vector<Vec3> SceneGeometry::handPoints(const world::Scene& scene, AgentId agent, int arm) const {
+  return handBoxPoints(scene, agent, arm);
+}
+
+std::vector<Vec3> handBoxPoints(const world::Scene& scene, AgentId agent, int arm) {
   const world::Agent& a = scene.agent(agent);
   const int link = a.model->semantics.arms.at(arm).hand_link;
   const Pose& X_WL = a.X_WL.at(link);

@@ -53,11 +53,15 @@ TEST_F(S14, PostureSitsDownAndStandsUpAtHalfTheBend) {
 
 TEST_F(S14, HandModeSequenceOfFig514And515) {
   const Line m = timeline(store(), "human1", "hasHandMode", "right_hand");
-  EXPECT_EQ(values(m), (std::vector<std::string>{"restByPosture", "manipulation", "restOnSupport@box", "manipulation",
-                                                 "restOnSupport@table", "manipulation"}))
+  EXPECT_EQ(values(m), (std::vector<std::string>{"restByPosture", "manipulation", "restOnSupport@human1",
+                                                 "manipulation", "restByPosture", "manipulation", "restOnSupport@box",
+                                                 "manipulation", "restOnSupport@table", "manipulation"}))
       << ::testing::PrintToString(m);
   const double t2 = defaultSituationParams().motion.t2;
   // Rest on a support needs the hand still in the torso frame for t2 after it arrived.
+  // Fig 5.15: the hand on the lap. That move took 0.5 s < t3, so it never counted as motion and
+  // the hand is still as soon as its 3-frame mean stops changing (0.3 s after the stop).
+  EXPECT_NEAR(timeOf(m, "restOnSupport@human1"), mark("lap_end") + 0.3, 1e-9);
   const double on_box = timeOf(m, "restOnSupport@box");
   EXPECT_GE(on_box, mark("box_end") + t2 - 1e-9);
   EXPECT_LE(on_box, mark("box_end") + t2 + 0.35);
@@ -82,7 +86,8 @@ TEST_F(S14, OccupancyFreeThenHoldingTheTape) {
 TEST_F(S14, MotionStatusWaitsForItsAssuranceWindows) {
   const auto& mp = defaultSituationParams().motion;
   const Line r = timeline(store(), "human1", "hasMotionStatus", "right_hand");
-  // Every movement of the right hand: sitting down, standing up, to the box, to the table, the lift.
+  // Every movement of the right hand that lasts 1 s: sitting down, standing up, to the box, to the
+  // table, the lift. The 0.5 s moves to the lap and back never last t3: no "moving" for them.
   const std::vector<std::pair<const char*, const char*>> phases = {{"sit_start", "sit_end"},
                                                                    {"stand_start", "stand_end"},
                                                                    {"box_start", "box_end"},

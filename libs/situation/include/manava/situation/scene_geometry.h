@@ -30,6 +30,11 @@ struct SweepHit {
   double gap = 0.0;
 };
 
+/// Distance from p to a primitive shape placed at X_WS (0 inside); infinity for meshes.
+double primitiveDistance(const world::Shape& s, const Pose& X_WS, const Vec3& p_W);
+/// Points on a hand link's geometry: its box corners, edge midpoints and face centres.
+std::vector<Vec3> handBoxPoints(const world::Scene& scene, AgentId agent, int arm);
+
 class SceneGeometry {
  public:
   SceneGeometry(const world::Scene& scene, const SituationParams& params);
