@@ -199,7 +199,8 @@ JointMap lapRest(world::Scene& w, const std::string& agent) {
         const auto [first, count] = w.bodyRange(w.agent(a).entity);
         for (const Vec3& p : handBoxPoints(w, a, 0))
           for (std::size_t b = first; b < first + count; ++b)
-            if (w.bodies()[b].link == thigh) d = std::min(d, primitiveDistance(*w.bodies()[b].shape, w.bodies()[b].X_WG, p));
+            if (w.bodies()[b].link == thigh)
+              d = std::min(d, primitiveDistance(*w.bodies()[b].shape, w.bodies()[b].X_WG, p));
         const double score = std::abs(d - 0.008) + 0.001 * (std::abs(roll) + pitch + elbow) / 10;
         if (score < best_score) best_score = score, best = q;
       }

@@ -145,5 +145,30 @@ TEST(Attention, TurningTheHeadToAMugGivesIsLookingAtAfterT3) {
   EXPECT_EQ(mid[0].key.target, "book");
 }
 
+TEST(Attention, StretchedArmPointsAtTheObjectOnItsAxis) {
+  world::Scene scene = testing::sceneFromText(R"(
+name: pointing
+workspace: {min: [-1.5, -1.5, 0.0], max: [3.0, 1.5, 2.5], cell: 0.05}
+objects:
+  - {id: shelf, type: furniture, shape: {box: [0.3, 2.0, 1.2]}, pose: {xyz: [2.6, 0, 0.6]}}
+  - {id: vase, type: object, shape: {cylinder: {radius: 0.05, height: 0.2}}, pose: {xyz: [2.6, -0.25, 1.3]}}
+  - {id: clock, type: object, shape: {box: [0.1, 0.1, 0.1]}, pose: {xyz: [2.6, 1.0, 1.3]}}
+agents:
+  - {id: human1, type: human, posture: standing, height: 1.75, pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}}
+)");
+  SituationAssessor sa(scene, defaultSituationParams(), {false, false});
+  sa.start(0.0);
+  EXPECT_TRUE(sa.store().group(kRobotOwner, "isPointingAt", "human1").empty());  // arms down
+  // The right arm raised straight forward, about the vase's height: the vase lies on its axis,
+  // the clock 20°+ off it.
+  world::WorldFrame f;
+  f.t = 0.1;
+  f.joints["human1"]["r_shoulder_pitch"] = 85;
+  sa.step(f, "point.jsonl");
+  EXPECT_EQ(testing::valueOf(sa.store(), "human1", "isPointingAt", "vase", "right_hand"), "true");
+  EXPECT_EQ(testing::valueOf(sa.store(), "human1", "isPointingAt", "clock", "right_hand"), "");
+  EXPECT_EQ(testing::valueOf(sa.store(), "human1", "hasHandMode", "", "right_hand"), "manipulation");
+}
+
 }  // namespace
 }  // namespace manava::situation
