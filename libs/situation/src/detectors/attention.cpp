@@ -27,7 +27,7 @@ class Attention final : public Detector {
       if (!c.anyChanged() && !g.has_pending) continue;
       const world::Agent& a = s.agents()[ai];
       look(c, a, g, out);
-      point(c, a, out);
+      if (a.isHuman()) point(c, a, out);  // a gesture of people; a robot's stretched arm is not one
     }
   }
 
