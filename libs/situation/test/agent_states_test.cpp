@@ -53,11 +53,15 @@ TEST_F(S14, PostureSitsDownAndStandsUpAtHalfTheBend) {
 
 TEST_F(S14, HandModeSequenceOfFig514And515) {
   const Line m = timeline(store(), "human1", "hasHandMode", "right_hand");
-  EXPECT_EQ(values(m), (std::vector<std::string>{"restByPosture", "manipulation", "restOnSupport@box", "manipulation",
-                                                 "restOnSupport@table", "manipulation"}))
+  EXPECT_EQ(values(m), (std::vector<std::string>{"restByPosture", "manipulation", "restOnSupport@human1",
+                                                 "manipulation", "restByPosture", "manipulation", "restOnSupport@box",
+                                                 "manipulation", "restOnSupport@table", "manipulation"}))
       << ::testing::PrintToString(m);
   const double t2 = defaultSituationParams().motion.t2;
   // Rest on a support needs the hand still in the torso frame for t2 after it arrived.
+  // Fig 5.15: the hand on the lap. That move took 0.5 s < t3, so it never counted as motion and
+  // the hand is still as soon as its 3-frame mean stops changing (0.3 s after the stop).
+  EXPECT_NEAR(timeOf(m, "restOnSupport@human1"), mark("lap_end") + 0.3, 1e-9);
   const double on_box = timeOf(m, "restOnSupport@box");
   EXPECT_GE(on_box, mark("box_end") + t2 - 1e-9);
   EXPECT_LE(on_box, mark("box_end") + t2 + 0.35);
@@ -82,7 +86,8 @@ TEST_F(S14, OccupancyFreeThenHoldingTheTape) {
 TEST_F(S14, MotionStatusWaitsForItsAssuranceWindows) {
   const auto& mp = defaultSituationParams().motion;
   const Line r = timeline(store(), "human1", "hasMotionStatus", "right_hand");
-  // Every movement of the right hand: sitting down, standing up, to the box, to the table, the lift.
+  // Every movement of the right hand that lasts 1 s: sitting down, standing up, to the box, to the
+  // table, the lift. The 0.5 s moves to the lap and back never last t3: no "moving" for them.
   const std::vector<std::pair<const char*, const char*>> phases = {{"sit_start", "sit_end"},
                                                                    {"stand_start", "stand_end"},
                                                                    {"box_start", "box_end"},
@@ -138,6 +143,31 @@ TEST(Attention, TurningTheHeadToAMugGivesIsLookingAtAfterT3) {
   const auto mid = r->sa->store().query({kRobotOwner, "human1", "isLookingAt", "", s.marks.at("turn_end") + 0.5 * t3});
   ASSERT_EQ(mid.size(), 1u);
   EXPECT_EQ(mid[0].key.target, "book");
+}
+
+TEST(Attention, StretchedArmPointsAtTheObjectOnItsAxis) {
+  world::Scene scene = testing::sceneFromText(R"(
+name: pointing
+workspace: {min: [-1.5, -1.5, 0.0], max: [3.0, 1.5, 2.5], cell: 0.05}
+objects:
+  - {id: shelf, type: furniture, shape: {box: [0.3, 2.0, 1.2]}, pose: {xyz: [2.6, 0, 0.6]}}
+  - {id: vase, type: object, shape: {cylinder: {radius: 0.05, height: 0.2}}, pose: {xyz: [2.6, -0.25, 1.3]}}
+  - {id: clock, type: object, shape: {box: [0.1, 0.1, 0.1]}, pose: {xyz: [2.6, 1.0, 1.3]}}
+agents:
+  - {id: human1, type: human, posture: standing, height: 1.75, pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}}
+)");
+  SituationAssessor sa(scene, defaultSituationParams(), {false, false});
+  sa.start(0.0);
+  EXPECT_TRUE(sa.store().group(kRobotOwner, "isPointingAt", "human1").empty());  // arms down
+  // The right arm raised straight forward, about the vase's height: the vase lies on its axis,
+  // the clock 20°+ off it.
+  world::WorldFrame f;
+  f.t = 0.1;
+  f.joints["human1"]["r_shoulder_pitch"] = 85;
+  sa.step(f, "point.jsonl");
+  EXPECT_EQ(testing::valueOf(sa.store(), "human1", "isPointingAt", "vase", "right_hand"), "true");
+  EXPECT_EQ(testing::valueOf(sa.store(), "human1", "isPointingAt", "clock", "right_hand"), "");
+  EXPECT_EQ(testing::valueOf(sa.store(), "human1", "hasHandMode", "", "right_hand"), "manipulation");
 }
 
 }  // namespace
