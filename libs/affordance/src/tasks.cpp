@@ -263,41 +263,47 @@ TaskResult TaskEvaluator::evaluate(const TaskQuery& q, const AgentEfforts& pe, c
     return r;
   }
   r.outcome.status = Status::kExact;
-  if (weigh) {
-    const auto& scene = engine_.scene();
-    WeightContext w{engine_,
-                    q,
-                    pe,
-                    te,
-                    eyeOf(scene.agent(q.target)),
-                    shoulderOf(scene.agent(q.target)),
-                    shoulderOf(scene.agent(q.performer)),
-                    std::nullopt};
-    if (q.object) w.object_position = scene.entityAabb(*q.object).center();
-    for (int l = 0; l < perspective::kMapLevels; ++l) {
-      w.target_see[static_cast<std::size_t>(l)] = &baseMap(q.target, Ability::kSee, static_cast<Effort>(l));
-      w.target_reach[static_cast<std::size_t>(l)] = &baseMap(q.target, Ability::kReach, static_cast<Effort>(l));
-    }
-    double total = 0.0;
-    for (const auto& [k, v] : spec->weights) total += std::abs(v);
-    const auto& grid = engine_.grid();
-    r.candidates.reserve(r.cells.count());
-    r.cells.forEach([&](std::size_t cell) {
-      Candidate c;
-      c.cell = cell;
-      c.xyz = grid.center(cell);
-      for (const auto& [k, v] : spec->weights) c.weight += v * criteria().at(k)(w, cell, c.xyz);
-      if (total > 0) c.weight /= total;
-      if (grid.supportCells().test(cell) && grid.supportOwner(cell) != perspective::WorkspaceGrid::kFree)
-        c.support = EntityId(static_cast<std::uint32_t>(grid.supportOwner(cell)));
-      r.candidates.push_back(c);
-    });
-    std::stable_sort(r.candidates.begin(), r.candidates.end(),
-                     [](const Candidate& a, const Candidate& b) { return a.weight > b.weight; });
-    if (params_.max_candidates && r.candidates.size() > params_.max_candidates)
-      r.candidates.resize(params_.max_candidates);
-  }
+  if (weigh) weighCandidates(r, *spec, q);
   return r;
+}
+
+void TaskEvaluator::weighCandidates(TaskResult& r, const TaskSpec& spec, const TaskQuery& q) {
+  const auto& scene = engine_.scene();
+  WeightContext w{engine_,
+                  q,
+                  r.performer_efforts,
+                  r.target_efforts,
+                  eyeOf(scene.agent(q.target)),
+                  shoulderOf(scene.agent(q.target)),
+                  shoulderOf(scene.agent(q.performer)),
+                  std::nullopt};
+  if (q.object) w.object_position = scene.entityAabb(*q.object).center();
+  for (int l = 0; l < perspective::kMapLevels; ++l) {
+    w.target_see[static_cast<std::size_t>(l)] = &baseMap(q.target, Ability::kSee, static_cast<Effort>(l));
+    w.target_reach[static_cast<std::size_t>(l)] = &baseMap(q.target, Ability::kReach, static_cast<Effort>(l));
+  }
+  double total = 0.0;
+  std::vector<std::pair<double, const Criterion*>> terms;
+  for (const auto& [k, v] : spec.weights) {
+    total += std::abs(v);
+    terms.emplace_back(v, &criteria().at(k));
+  }
+  const auto& grid = engine_.grid();
+  r.candidates.reserve(r.cells.count());
+  r.cells.forEach([&](std::size_t cell) {
+    Candidate c;
+    c.cell = cell;
+    c.xyz = grid.center(cell);
+    for (const auto& [v, fn] : terms) c.weight += v * (*fn)(w, cell, c.xyz);
+    if (total > 0) c.weight /= total;
+    if (grid.supportCells().test(cell) && grid.supportOwner(cell) != perspective::WorkspaceGrid::kFree)
+      c.support = EntityId(static_cast<std::uint32_t>(grid.supportOwner(cell)));
+    r.candidates.push_back(c);
+  });
+  std::stable_sort(r.candidates.begin(), r.candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.weight > b.weight; });
+  if (params_.max_candidates && r.candidates.size() > params_.max_candidates)
+    r.candidates.resize(params_.max_candidates);
 }
 
 TaskResult TaskEvaluator::leastEffort(const TaskQuery& q, const perspective::EffortCapLevels& pcap,
@@ -319,7 +325,10 @@ TaskResult TaskEvaluator::leastEffort(const TaskQuery& q, const perspective::Eff
   for (const auto& [a, b] : order) {
     last = evaluate(q, effortsAtStep(a), effortsAtStep(b), false);
     if (last.outcome.status == Status::kInvalidInput) return last;
-    if (last.outcome.status == Status::kExact) return evaluate(q, effortsAtStep(a), effortsAtStep(b), true);
+    if (last.outcome.status == Status::kExact) {
+      weighCandidates(last, *library_.find(q.task), q);
+      return last;
+    }
   }
   if (order.empty()) {
     last.task = q.task;

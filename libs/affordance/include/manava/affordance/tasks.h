@@ -150,6 +150,8 @@ class TaskEvaluator {
   const TaskLibrary& library() const { return library_; }
 
  private:
+  /// Steps f–g of Fig. 5.6: weights from the task's criteria, candidates sorted best first.
+  void weighCandidates(TaskResult& r, const TaskSpec& spec, const TaskQuery& q);
   /// The engine's cumulative map (reach: union of the hands), kept once per (agent, ability, level).
   const Bitset& baseMap(AgentId agent, perspective::Ability a, perspective::Effort e);
   const Bitset& constraintMap(const TaskSpec& t, const TaskConstraint& c, AgentId agent, perspective::Effort e,
