@@ -70,7 +70,7 @@ int runTask(const world::Scene& scene, const std::string& file, const std::strin
     caps[i] = engine.agent(AgentId(static_cast<std::uint32_t>(i))).caps;
   for (const auto& m : max_effort) applyCap(scene, engine.hierarchy(), file, m, caps);
   engine.computeAll();
-  affordance::TaskEvaluator ev(engine);
+  affordance::TaskEvaluator ev(engine, lib, affordance::loadTaskParams(dataDir() / "affordance" / "tasks.yaml"));
   const auto r = ev.leastEffort(q, caps.at(q.performer.value()), caps.at(q.target.value()), *crit);
   const nlohmann::json j = affordance::taskJson(r, engine);
   if (json) {
@@ -99,8 +99,10 @@ int runAgent(const world::Scene& scene, const std::string& file, const std::stri
   const AgentId a = agentArg(scene, file, "--agent", agent);
   perspective::PerspectiveEngine engine(scene);
   engine.computeAll();
-  affordance::ObjectDatabase db(affordance::defaultCacheDir(), dataDir());
-  const affordance::AgentAffordances aff = affordance::agentAffordances(engine, db, a);
+  affordance::ObjectDatabase db(affordance::defaultCacheDir(), dataDir(),
+                                affordance::loadGraspParams(dataDir() / "affordance" / "grasps.yaml"));
+  const affordance::AgentAffordances aff = affordance::agentAffordances(
+      engine, db, a, affordance::loadAffordanceParams(dataDir() / "affordance" / "affordances.yaml"));
   const nlohmann::json j = affordance::agentAffordancesJson(aff, engine);
   if (json) {
     std::printf("%s\n", j.dump(2).c_str());

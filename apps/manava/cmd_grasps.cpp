@@ -36,7 +36,7 @@ Runner setupGrasps(CLI::App& sub) {
     for (const auto& n : affordance::handNames()) known |= n == *hand;
     if (!known) throw InputError(InputIssue{{*file, 0, 0}, "--hand", "pr2, jido or human", "'" + *hand + "'"});
     affordance::ObjectDatabase db(cache->empty() ? affordance::defaultCacheDir() : std::filesystem::path(*cache),
-                                  dataDir());
+                                  dataDir(), affordance::loadGraspParams(dataDir() / "affordance" / "grasps.yaml"));
     const auto& props = db.get(e.shape, *hand, scene.name + "." + e.name);
     const nlohmann::json j = affordance::propertiesJson(props, e.name);
     if (*json) {

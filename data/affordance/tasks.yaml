@@ -10,6 +10,9 @@
 #   weights: {criterion: weight} over the registered criteria comfort (the target sees and reaches
 #            it with less effort), object (close to the object's current place), performer (close
 #            to the performer's shoulder); a negative weight prefers the opposite (ambiguity 21).
+# Evaluation parameters (TaskParams): cooperative growth radius = grow_factor x l (§5.2.4.1: 2),
+# competitive column height = shrink_factor x l (ambiguity 18 [INTERP]: 1), candidates kept (0: all).
+params: {grow_factor: 2.0, shrink_factor: 1.0, max_candidates: 0}
 tasks:
   give:
     domain: free

@@ -66,6 +66,24 @@ TEST(HandModel, LoadsRobotAndHumanHands) {
   EXPECT_THROW(loadHandModel("octopus", MANAVA_DATA_DIR), InputError);
 }
 
+TEST(Params, DataFilesLoadAndBadValuesNameTheKey) {
+  const GraspParams p = loadGraspParams(fs::path(MANAVA_DATA_DIR) / "affordance" / "grasps.yaml");
+  EXPECT_EQ(p.max_grasps, 80);
+  EXPECT_EQ(p.yaw_steps, 10);
+  const fs::path dir = tempDir("params");
+  writeFileAtomic(dir / "bad.yaml", "positions: 600\nyaw_steps: 0\n");
+  try {
+    loadGraspParams(dir / "bad.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("yaw_steps"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(":2:"), std::string::npos) << e.what();
+  }
+  writeFileAtomic(dir / "unknown.yaml", "positons: 600\n");
+  EXPECT_THROW(loadGraspParams(dir / "unknown.yaml"), InputError);
+  fs::remove_all(dir);
+}
+
 TEST(Grasps, BoxGraspsAreAntipodalCollisionFreeAndWithinTheOpening) {
   const world::Shape box = world::Box{Vec3(0.06, 0.2, 0.12)};
   const ObjectGeometry geom(box);

@@ -302,6 +302,28 @@ TEST(Tasks, NoSolutionAtLowCapsBecomesSolvableWhenTheTargetCapIsRaised) {
   EXPECT_FALSE(high.candidates.empty());
 }
 
+// The three effort criteria of the loop: each minimises what it says, checked across the criteria
+// (the step of an agent is its see level: (k, min(k + 1, 3))).
+TEST(Tasks, EffortCriteriaMinimiseWhatTheySay) {
+  Fixture f("s1-fig4.2-human-hrp2-table.yaml");
+  TaskEvaluator ev(*f.engine);
+  const TaskQuery q{"give", f.agent("hrp2"), f.agent("human"), std::nullopt};
+  auto run = [&](EffortCriterion c) { return ev.leastEffort(q, EffortCapLevels{}, EffortCapLevels{}, c); };
+  const TaskResult t = run(EffortCriterion::kMinTarget), p = run(EffortCriterion::kMinPerformer),
+                   b = run(EffortCriterion::kBalance);
+  ASSERT_EQ(t.outcome.status, Status::kExact);
+  ASSERT_EQ(p.outcome.status, Status::kExact);
+  ASSERT_EQ(b.outcome.status, Status::kExact);
+  auto step = [](const AgentEfforts& e) { return static_cast<int>(e.see); };
+  EXPECT_LE(step(t.target_efforts), step(p.target_efforts));
+  EXPECT_LE(step(t.target_efforts), step(b.target_efforts));
+  EXPECT_LE(step(p.performer_efforts), step(t.performer_efforts));
+  EXPECT_LE(step(p.performer_efforts), step(b.performer_efforts));
+  const auto mx = [&](const TaskResult& r) { return std::max(step(r.performer_efforts), step(r.target_efforts)); };
+  EXPECT_LE(mx(b), mx(t));
+  EXPECT_LE(mx(b), mx(p));
+}
+
 // The evaluator's distance-transform dilation equals the perspective layer's stencil growth.
 TEST(Tasks, SphereDilationMatchesTheStencilGrowth) {
   Fixture& f = defaultScene();

@@ -64,6 +64,10 @@ struct GraspParams {
   int yaw_steps = 10;            ///< yaw variations per facet (36°)
 };
 
+/// Reads data/affordance/grasps.yaml (every key optional; unknown keys and bad ranges are
+/// InputErrors with file, line and key).
+GraspParams loadGraspParams(const std::filesystem::path& file);
+
 /// What the database knows about one shape.
 struct ShapeInfo {
   std::uint64_t hash = 0;     ///< of the shape's kind, dimensions and (for meshes) vertices and triangles

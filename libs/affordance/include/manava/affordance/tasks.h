@@ -125,6 +125,9 @@ struct TaskParams {
   std::size_t max_candidates = 0;  ///< keep at most this many sorted candidates (0: all)
 };
 
+/// Reads the optional `params:` map of a task file (grow_factor, shrink_factor, max_candidates).
+TaskParams loadTaskParams(const std::filesystem::path& file);
+
 /// Evaluates tasks on the Mightability Maps of one engine. Grown maps are memoised per (agent,
 /// ability, effort, radius), so repeated queries are bit operations only. The engine must have
 /// computed its maps and outlive the evaluator.

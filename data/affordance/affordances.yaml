@@ -1,0 +1,7 @@
+# Agent-object and agent-location parameters (AffordanceParams, libs/affordance/agent_affordances.h).
+# Carry limits are not in the thesis ("the weight information is already provided as the object
+# property"): rounded payloads [INTERP] (PR2 arm payload 1.8 kg; Jido and HRP2 assumed).
+carry_limit_kg: {human: 10.0, pr2: 1.8, jido: 1.0, hrp2: 2.0}
+footprint_human: 0.25   # m, radius of the cylinder standing for the agent on the floor (move-to)
+footprint_robot: 0.35
+body_height: 1.8        # m, height of that cylinder
