@@ -125,6 +125,9 @@ struct TaskParams {
   std::size_t max_candidates = 0;  ///< keep at most this many sorted candidates (0: all)
 };
 
+/// Reads the optional `params:` map of a task file (grow_factor, shrink_factor, max_candidates).
+TaskParams loadTaskParams(const std::filesystem::path& file);
+
 /// Evaluates tasks on the Mightability Maps of one engine. Grown maps are memoised per (agent,
 /// ability, effort, radius), so repeated queries are bit operations only. The engine must have
 /// computed its maps and outlive the evaluator.
@@ -150,6 +153,8 @@ class TaskEvaluator {
   const TaskLibrary& library() const { return library_; }
 
  private:
+  /// Steps f–g of Fig. 5.6: weights from the task's criteria, candidates sorted best first.
+  void weighCandidates(TaskResult& r, const TaskSpec& spec, const TaskQuery& q);
   /// The engine's cumulative map (reach: union of the hands), kept once per (agent, ability, level).
   const Bitset& baseMap(AgentId agent, perspective::Ability a, perspective::Effort e);
   const Bitset& constraintMap(const TaskSpec& t, const TaskConstraint& c, AgentId agent, perspective::Effort e,
