@@ -1,35 +1,37 @@
 cmake_minimum_required(VERSION 3.25)
 project(manava VERSION 0.1.0 LANGUAGES CXX)
 
+# manava builds as the top-level project (its CLI, tests, benchmarks, Python module) or as a
+# library inside another project (add_subdirectory / FetchContent): then only the libraries are
+# built and nothing global (build type, output directories, compiler launcher) is imposed.
+# Installed, it is found with find_package(manava) (docs/embedding.md).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
+
+option(MANAVA_BUILD_TESTS "Build the GoogleTest suites and the consumer/Python tests" ${PROJECT_IS_TOP_LEVEL})
+option(MANAVA_BUILD_BENCH "Build the Google Benchmark binaries" ${PROJECT_IS_TOP_LEVEL})
+option(MANAVA_BUILD_APPS "Build the manava command line" ${PROJECT_IS_TOP_LEVEL})
+option(MANAVA_BUILD_PYTHON "Build the Python module (pybind11, Debian's python3)" ${PROJECT_IS_TOP_LEVEL})
+option(MANAVA_INSTALL "Generate install rules (libraries, headers, data, CMake package)" ON)
+option(BUILD_SHARED_LIBS "Build the manava libraries as shared libraries" OFF)
+
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  find_program(CCACHE_PROGRAM ccache)
+  if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  endif()
 endif()
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-endif()
+include(GNUInstallDirs)
+include(${PROJECT_SOURCE_DIR}/cmake/manava.cmake)
+manava_find_dependencies()
 
-option(MANAVA_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(MANAVA_BUILD_BENCH "Build the Google Benchmark binaries" ON)
-
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(fmt REQUIRED)
-find_package(spdlog REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(fcl REQUIRED)
-find_package(urdfdom REQUIRED)
-find_package(orocos_kdl REQUIRED)
-find_package(Qhull REQUIRED)
-find_package(assimp REQUIRED)
-find_package(embree 3 REQUIRED)
 if(MANAVA_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
@@ -39,22 +41,38 @@ if(MANAVA_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-include(cmake/manava.cmake)
-
-# Where the bundled data lives (scenes, robots); baked in so `manava` works from any directory.
-set(MANAVA_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
-set(MANAVA_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
+# The bundled data (scenes, robots, parameters): in a build tree the source tree's data/, once
+# installed <prefix>/${MANAVA_INSTALL_DATADIR}; at run time $MANAVA_DATA overrides both
+# (manava::dataDir(), docs/embedding.md).
+set(MANAVA_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
+set(MANAVA_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
+set(MANAVA_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/manava/data CACHE STRING
+    "Where the bundled data is installed, relative to the prefix")
+set(MANAVA_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/manava CACHE STRING
+    "Where manavaConfig.cmake is installed, relative to the prefix")
 
 # Layers, lowest first: each may only depend on those listed before it (see docs/ARCHITECTURE.md).
 # MANAVA_SKIP_LAYERS: layers to leave out (e.g. "navigation;guide" to embed only the 3D engine).
 set(MANAVA_SKIP_LAYERS "" CACHE STRING "Layers not to build")
-foreach(layer core world perspective situation affordance manipulation navigation guide)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/libs/${layer}/CMakeLists.txt AND NOT layer IN_LIST MANAVA_SKIP_LAYERS)
+manava_data_location()
+foreach(layer ${MANAVA_ALL_LAYERS})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/libs/${layer}/CMakeLists.txt AND NOT layer IN_LIST MANAVA_SKIP_LAYERS)
     add_subdirectory(libs/${layer})
   endif()
 endforeach()
-add_subdirectory(apps/manava)
+if(MANAVA_BUILD_APPS)
+  add_subdirectory(apps/manava)
+endif()
 manava_write_build_paths()
-if(MANAVA_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+if(MANAVA_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
+endif()
+if(MANAVA_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
+if(MANAVA_INSTALL)
+  manava_install_package()
+endif()
+if(MANAVA_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/test/consumer/CMakeLists.txt)
+  include(${PROJECT_SOURCE_DIR}/cmake/consumer_tests.cmake)
 endif()

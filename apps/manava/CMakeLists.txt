@@ -1,4 +1,5 @@
 # The `manava` command line: git-style subcommands, no reasoning of its own.
+find_package(CLI11 REQUIRED)
 file(GLOB MANAVA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # Subcommands of a layer that is not built (MANAVA_SKIP_LAYERS) are left out with it.
 set(MANAVA_CLI_FILES_perspective cmd_perspective.cpp cmd_bench_perspective.cpp cmd_demo_perspective.cpp)
@@ -22,8 +23,15 @@ foreach(layer world perspective situation affordance manipulation navigation gui
   endif()
 endforeach()
 
+if(MANAVA_INSTALL)
+  install(TARGETS manava RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
 # End-to-end tests of the binary: exit codes, outputs, no partial files.
 manava_test(cli_test SOURCES test/cli_test.cpp DEPS manava::core nlohmann_json::nlohmann_json LABELS unit)
-if(TARGET cli_test)
-  add_dependencies(cli_test manava)
-endif()
+manava_test(cli_params_test SOURCES test/cli_params_test.cpp DEPS nlohmann_json::nlohmann_json LABELS unit)
+foreach(t cli_test cli_params_test)
+  if(TARGET ${t})
+    add_dependencies(${t} manava)
+  endif()
+endforeach()

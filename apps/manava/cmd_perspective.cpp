@@ -1,5 +1,6 @@
-// `manava perspective SCENE [--agent ID] [--json] [--export DIR]`: Mightability Analysis of a scene
-// (least efforts per agent and object, map sizes, timings). Keys: docs/perspective.md.
+// `manava perspective SCENE [--agent ID] [--params FILE] [--json] [--export DIR]`: Mightability
+// Analysis of a scene (least efforts per agent and object, map sizes, timings, the parameters
+// used). Keys: docs/perspective.md.
 #include <cstdio>
 
 #include "command.h"
@@ -15,7 +16,9 @@ Runner setupPerspective(CLI::App& sub) {
   auto agent = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   auto export_dir = std::make_shared<std::string>();
+  auto params_file = std::make_shared<std::string>();
   sub.add_option("SCENE", *file, "scene YAML")->required();
+  sub.add_option("--params", *params_file, "perspective parameters YAML (keys: data/perspective/params.yaml)");
   sub.add_option("--agent", *agent, "only this agent id");
   sub.add_flag("--json", *json, "JSON output (stable keys, docs/perspective.md)");
   sub.add_option("--export", *export_dir, "write the Mightability Maps as PLY point clouds into DIR");
@@ -27,9 +30,12 @@ Runner setupPerspective(CLI::App& sub) {
       if (!id) throw InputError(InputIssue{{*file, 0, 0}, "--agent", "an agent id of the scene", "'" + *agent + "'"});
       req.agent = *id;
     }
-    perspective::PerspectiveEngine engine(scene);
+    const perspective::PerspectiveParams pp =
+        params_file->empty() ? perspective::PerspectiveParams{} : perspective::loadPerspectiveParams(*params_file);
+    perspective::PerspectiveEngine engine(scene, pp);
     engine.computeAll();
-    const nlohmann::json j = perspective::perspectiveJson(engine, req);
+    nlohmann::json j = perspective::perspectiveJson(engine, req);
+    j["params"] = params::toJson(engine.params());
     if (!export_dir->empty()) perspective::exportPly(engine, *export_dir, req.agent);
     if (*json) {
       std::printf("%s\n", j.dump(2).c_str());

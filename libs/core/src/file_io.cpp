@@ -1,5 +1,7 @@
 #include "manava/core/file_io.h"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -39,9 +41,56 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
   }
 }
 
+namespace detail {
+// Defined by the data-location library that comes with manava::core (cmake/manava.cmake): the
+// source tree's data/ in a build tree, the install's share/manava/data once installed.
+const char* defaultDataDirectory();
+}  // namespace detail
+
+namespace {
+
+std::filesystem::path& dataDirOverride() {
+  static std::filesystem::path p;
+  return p;
+}
+
+// The file (executable, shared library, Python module) holding this code.
+std::filesystem::path thisBinary() {
+  Dl_info info{};
+  std::error_code ec;
+  if (dladdr(reinterpret_cast<void*>(&thisBinary), &info) != 0 && info.dli_fname && *info.dli_fname) {
+    const std::filesystem::path p(info.dli_fname);
+    if (p.is_absolute()) return std::filesystem::weakly_canonical(p, ec);
+  }
+  return std::filesystem::read_symlink("/proc/self/exe", ec);  // the main program (argv[0] may be relative)
+}
+
+// An installed tree: <prefix>/share/manava/data beside a binary under <prefix> (bin/, lib/,
+// lib/python3.x/dist-packages/manava/).
+std::filesystem::path installedBeside(const std::filesystem::path& binary) {
+  std::error_code ec;
+  std::filesystem::path dir = binary.parent_path();
+  for (int up = 0; up < 5 && !dir.empty(); ++up) {
+    const std::filesystem::path candidate = dir / MANAVA_INSTALL_DATA_SUBDIR;
+    if (std::filesystem::is_directory(candidate / "scenes", ec)) return candidate;
+    if (dir == dir.parent_path()) break;
+    dir = dir.parent_path();
+  }
+  return {};
+}
+
+}  // namespace
+
+void setDataDir(const std::filesystem::path& dir) { dataDirOverride() = dir; }
+
 std::filesystem::path dataDir() {
+  if (!dataDirOverride().empty()) return dataDirOverride();
   if (const char* env = std::getenv("MANAVA_DATA"); env && *env) return env;
-  return MANAVA_DATA_DIR;
+  static const std::filesystem::path found = [] {
+    std::filesystem::path beside = installedBeside(thisBinary());
+    return beside.empty() ? std::filesystem::path(detail::defaultDataDirectory()) : beside;
+  }();
+  return found;
 }
 
 std::filesystem::path sharedDataDir() {

@@ -95,7 +95,6 @@ void GuideController::reset(const WorldView& view, const Vec2& goal) {
   route_ = follower_.path();
   if (person_ < static_cast<int>(view.people.size())) {
     last_seen_ = view.people[static_cast<std::size_t>(person_)];
-    ever_seen_ = true;
   }
 }
 
@@ -219,7 +218,6 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
   const bool visible = pi < view.people.size() && view.visible[pi];
   if (visible) {
     last_seen_ = view.people[pi];
-    ever_seen_ = true;
   }
   const PersonState& h = last_seen_;
   const double moving = params_.moving_mps;

@@ -26,6 +26,23 @@ std::size_t Workspace::cellCount() const {
   return static_cast<std::size_t>(d[0]) * static_cast<std::size_t>(d[1]) * static_cast<std::size_t>(d[2]);
 }
 
+// Every member but the body index, which holds pointers into entities_ and is rebuilt (a new
+// member of Scene belongs here too; scene_copy_test compares a copy field by field).
+Scene::Scene(const Scene& o)
+    : name(o.name),
+      source(o.source),
+      workspace(o.workspace),
+      entities_(o.entities_),
+      agents_(o.agents_),
+      revisions_(o.revisions_) {
+  rebuildBodyIndex();
+}
+
+Scene& Scene::operator=(const Scene& o) {
+  if (this != &o) *this = Scene(o);
+  return *this;
+}
+
 std::optional<EntityId> Scene::findEntity(const std::string& n) const {
   for (std::size_t i = 0; i < entities_.size(); ++i)
     if (entities_[i].name == n) return EntityId(static_cast<EntityId::value_type>(i));
@@ -104,6 +121,14 @@ bool Scene::setAgentJoint(AgentId id, const std::string& joint, double value) {
   q[a.model->kinematics.joints[j].q_index] = value;
   setAgentJoints(id, q);
   return true;
+}
+
+std::vector<EntityId> Scene::changedSince(const std::vector<std::uint64_t>& snapshot) const {
+  std::vector<EntityId> out;
+  for (std::size_t i = 0; i < revisions_.size(); ++i) {
+    if (i >= snapshot.size() || snapshot[i] != revisions_[i]) out.emplace_back(static_cast<EntityId::value_type>(i));
+  }
+  return out;
 }
 
 Aabb Scene::entityAabb(EntityId id) const {

@@ -14,8 +14,14 @@ std::string readTextFile(const std::filesystem::path& path);
 /// Creates parent directories. @throws std::runtime_error when the file cannot be written.
 void writeFileAtomic(const std::filesystem::path& path, const std::string& content);
 
-/// The bundled data directory (scenes, robots): $MANAVA_DATA if set, else the source tree's data/.
+/// The bundled data directory (scenes, robots, parameters), first of: setDataDir(), $MANAVA_DATA,
+/// <prefix>/share/manava/data when the binary holding manava is installed under <prefix>, the
+/// data of the install manavaConfig.cmake came from (static libraries), the source tree's data/
+/// (build trees). docs/embedding.md.
 std::filesystem::path dataDir();
+
+/// Overrides dataDir() for this process (an embedding program's own data); empty restores it.
+void setDataDir(const std::filesystem::path& dir);
 
 /// The optional ../shared directory of real public data; empty path when absent.
 std::filesystem::path sharedDataDir();

@@ -100,7 +100,6 @@ class GuideController : public navigation::RobotController {
   std::size_t fetch_from_ = 0;  ///< path index of the last deviation point
   std::vector<Vec2> route_;
   navigation::PersonState last_seen_;
-  bool ever_seen_ = false;
   double disengaged_since_ = 0.0;
   std::deque<std::pair<double, double>> d_hist_;
   std::deque<std::pair<double, double>> meet_hist_;

@@ -82,9 +82,6 @@ struct DisplacementCandidate {
   bool standing = true;
 };
 
-/// Which hands a reach map covers.
-enum class Hand : std::int8_t { kAny = -1 };
-
 /// Edge of the visuo-spatial ability graph (Eq. 4.12).
 struct AbilityEdge {
   AgentId agent;

@@ -1,11 +1,14 @@
 // Parameters of the perspective engine, with their sources (spec ch04-05 §4, §7 and
-// original_code_parameters.md). Plain aggregate; validate() lists every bad field.
+// original_code_parameters.md). Plain aggregate; one field list (fields()) drives the YAML reader
+// (data/perspective/params.yaml), the JSON echo and validate() (core/params.h, docs/params.md).
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <string>
 
 #include "manava/core/math.h"
+#include "manava/core/params.h"
 #include "manava/perspective/workspace_grid.h"
 
 namespace manava::perspective {
@@ -15,6 +18,12 @@ namespace manava::perspective {
 struct ReachWindow {
   double back_rad = deg2rad(90);   ///< outward / backward extent
   double front_rad = deg2rad(60);  ///< across the front extent
+
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("back_deg", p.back_rad, params::degrees(params::between(0, 180)));
+    v("front_deg", p.front_rad, params::degrees(params::between(0, 180)));
+  }
 };
 
 struct PerspectiveParams {
@@ -61,6 +70,33 @@ struct PerspectiveParams {
 
   /// Empty when valid; otherwise one message per bad field.
   std::vector<std::string> validate() const;
+
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    using namespace params;
+    v("grid", p.grid);
+    v("max_view_distance_m", p.max_view_distance, positive());
+    v("ray_angle_step_deg", p.ray_angle_step, degrees(between(0, 10)));
+    v("ray_reference_distance_m", p.ray_reference_distance, positive());
+    v("eye_share_distance_m", p.eye_share_distance, nonNegative());
+    v("lean_step_deg", p.lean_step_rad, degrees(range(0, 45, true)));
+    v("turn_step_deg", p.turn_step_rad, degrees(range(0, 45, true)));
+    v("straight_head_tilt_deg", p.straight_head_tilt_rad, degrees(between(-90, 90)));
+    v("reach_scale", p.reach_scale, range(0, 2, true));
+    v("reach_windows", p.reach_windows);
+    v("default_window", p.default_window);
+    v("in_hand_distance_m", p.in_hand_distance, nonNegative());
+    v("displacement_step_m", p.displacement_step, positive());
+    v("displacement_min_radius_m", p.displacement_min_radius, nonNegative());
+    v("displacement_max_candidates", p.displacement_max_candidates, atLeast(1));
+    v("floor_cell_m", p.floor_cell, positive());
+    v("agent_radius_m", p.agent_radius, nonNegative());
+    v("stand_up_clearance_m", p.stand_up_clearance, nonNegative());
+  }
 };
+
+/// The defaults overridden by a YAML file (keys of data/perspective/params.yaml; absent keys keep
+/// their defaults). @throws InputError with file, line, key, expected, got.
+PerspectiveParams loadPerspectiveParams(const std::filesystem::path& path);
 
 }  // namespace manava::perspective

@@ -9,6 +9,7 @@
 #include "manava/core/bitset.h"
 #include "manava/core/ids.h"
 #include "manava/core/math.h"
+#include "manava/core/params.h"
 #include "manava/world/scene.h"
 
 namespace manava::perspective {
@@ -21,6 +22,12 @@ struct GridParams {
   double sample_fraction = 0.5;
   /// Facets whose normal is within this angle of vertical are support candidates (5°, §3.1).
   double support_normal_tolerance_rad = deg2rad(5.0);
+
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("sample_fraction", p.sample_fraction, params::range(0, 1, true));  // > 1 would lose thin objects
+    v("support_normal_tolerance_deg", p.support_normal_tolerance_rad, params::degrees(params::between(0, 45)));
+  }
 };
 
 /// A 3D grid over the scene's workspace box. Cell (i, j, k) covers

@@ -80,8 +80,17 @@ struct Workspace {
 
 /// The scene. Entities are never removed, so EntityId/AgentId stay valid for the scene's life.
 /// Every mutation bumps the entity's revision, which incremental reasoners compare against.
+/// Copies are independent scenes: a copy's bodies point into the copy's own entities (the copy
+/// rebuilds its body index); moves keep the addresses (vector buffers move).
 class Scene {
  public:
+  Scene() = default;
+  Scene(const Scene& other);
+  Scene& operator=(const Scene& other);
+  Scene(Scene&&) noexcept = default;
+  Scene& operator=(Scene&&) noexcept = default;
+  ~Scene() = default;
+
   std::string name;
   std::filesystem::path source;  ///< file it was loaded from (may be empty)
   Workspace workspace;
@@ -114,6 +123,11 @@ class Scene {
   Aabb entityAabb(EntityId id) const;
 
   std::uint64_t revision(EntityId id) const { return revisions_.at(id.value()); }
+  /// Every entity's revision now: a snapshot to compare against later with changedSince().
+  const std::vector<std::uint64_t>& revisions() const { return revisions_; }
+  /// Entities changed (or added) since `snapshot` was taken from this scene, in id order: the
+  /// change set incremental reasoners recompute.
+  std::vector<EntityId> changedSince(const std::vector<std::uint64_t>& snapshot) const;
 
  private:
   void refreshBodies(EntityId id);

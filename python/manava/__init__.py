@@ -1,0 +1,29 @@
+"""manava: socially intelligent robot reasoning from Python.
+
+Load a scene, move its entities and agents, ask what each agent might see and reach and with
+which effort (Mightability Analysis), plan a socially-aware path on a map, run the robot guide.
+Units are SI (m, rad); arrays are numpy float64. See docs/python.md and examples/python/.
+"""
+
+from ._manava import (  # noqa: F401
+    InputError,
+    Scene,
+    __version__,
+    data_dir,
+    default_scene_path,
+    load_scene,
+    set_data_dir,
+)
+
+try:  # layers left out of the build (MANAVA_SKIP_LAYERS) are absent here too
+    from ._manava import LeastEffort, PerspectiveEngine  # noqa: F401
+except ImportError:  # pragma: no cover
+    pass
+try:
+    from ._manava import PathPlan, SocialPlanner  # noqa: F401
+except ImportError:  # pragma: no cover
+    pass
+try:
+    from ._manava import guide_behaviours, run_guide  # noqa: F401
+except ImportError:  # pragma: no cover
+    pass
