@@ -9,6 +9,7 @@ pkgs=(
   libcli11-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   libompl-dev libnlopt-cxx-dev libcpp-httplib-dev
   chromium
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
 )
 missing=()
 for p in "${pkgs[@]}"; do

@@ -1,6 +1,7 @@
-// `manava perspective SCENE [--agent ID] [--json] [--export DIR] [--stream STATES.jsonl]`:
-// Mightability Analysis of a scene (least efforts per agent and object, map sizes, timings), or a
-// replay of a world-state stream through the incremental update. Keys: docs/perspective.md.
+// `manava perspective SCENE [--agent ID] [--params FILE] [--json] [--export DIR] [--stream STATES.jsonl]`:
+// Mightability Analysis of a scene (least efforts per agent and object, map sizes, timings, the
+// parameters used), or a replay of a world-state stream through the incremental update.
+// Keys: docs/perspective.md.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -111,7 +112,9 @@ Runner setupPerspective(CLI::App& sub) {
   auto json = std::make_shared<bool>(false);
   auto export_dir = std::make_shared<std::string>();
   auto stream = std::make_shared<std::string>();
+  auto params_file = std::make_shared<std::string>();
   sub.add_option("SCENE", *file, "scene YAML")->required();
+  sub.add_option("--params", *params_file, "perspective parameters YAML (keys: data/perspective/params.yaml)");
   sub.add_option("--stream", *stream,
                  "replay a world-state stream (JSON Lines) through the incremental update: per frame the least "
                  "efforts gained / lost and the update time");
@@ -130,9 +133,12 @@ Runner setupPerspective(CLI::App& sub) {
       if (!id) throw InputError(InputIssue{{*file, 0, 0}, "--agent", "an agent id of the scene", "'" + *agent + "'"});
       req.agent = *id;
     }
-    perspective::PerspectiveEngine engine(scene);
+    const perspective::PerspectiveParams pp =
+        params_file->empty() ? perspective::PerspectiveParams{} : perspective::loadPerspectiveParams(*params_file);
+    perspective::PerspectiveEngine engine(scene, pp);
     engine.computeAll();
-    const nlohmann::json j = perspective::perspectiveJson(engine, req);
+    nlohmann::json j = perspective::perspectiveJson(engine, req);
+    j["params"] = params::toJson(engine.params());
     if (!export_dir->empty()) perspective::exportPly(engine, *export_dir, req.agent);
     if (*json) {
       std::printf("%s\n", j.dump(2).c_str());
