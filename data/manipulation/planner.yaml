@@ -1,0 +1,40 @@
+# Parameters of the manipulation planner (libs/manipulation/src/params.cpp reads them strictly).
+# Lengths in metres, angles in degrees, times in milliseconds.
+search:
+  orientation_step: 40       # Euler grid of orientations in space: 9^3 = 729 (original code get_placements_in_3D)
+  placement_yaws: 10         # yaw rotations per stable facet, 36 deg (get_placements_at_position)
+  max_facets: 11             # most stable facets used (the original loop stops after 11)
+  place_offset: 0.01         # object lifted 1 cm above the support (get_placements_at_position)
+  max_places: 400            # candidate places tried per effort step, best weight first
+  max_grasps: 80             # grasps kept per object and hand (gpReduce_grasp_list_size)
+ik:
+  restarts: 8                # random restarts after the seeded attempt (original: up to 3000 tries, time-bounded here)
+  iterations: 80             # Levenberg-Marquardt iterations per attempt (KDL ChainIkSolverPos_LMA)
+  tolerance: 0.002           # position error accepted (m); orientation error < tolerance rad
+  budget_ms: 100              # safety cap per IK query; the attempt count is the real limit (a cut by time is not reproducible)
+motion:
+  approach: 0.10             # pre-grasp and retreat offset along the approach axis (original 0.10 m)
+  lift: 0.15                 # lift height after grasping (original 0.15 m)
+  planner_iterations: 3000   # OMPL RRTConnect iterations per segment: the reproducible limit
+  planner_ms: 1000           # safety cap per segment (original 60 s); a cut by time is not reproducible
+  range: 0.6                 # RRTConnect step (rad)
+  check_step: 0.02           # joint-space resolution of motion checks (rad)
+  output_step: 0.05          # waypoint spacing of the returned trajectories (rad)
+  joint_speed: 0.6           # rad/s for the time stamps
+visibility:
+  samples: 160               # surface points of the object, area-weighted, fixed seed
+hands:
+  human: {opening: 0.11, depth: 0.09, width: 0.10, palm: 0.04, top_grasps: false}   # docs/manipulation.md "Hands"
+robots:
+  pr2:
+    tool_from_grasp: [0, -90, 0]   # gripper tool frame x = approach, y = closing (pr2.urdf)
+    opening: 0.09
+    depth: 0.07
+    width: 0.06                    # palm band along the object (palm box 0.05 m + margin)
+    palm: 0.08
+  jido:
+    tool_from_grasp: [0, 0, 0]     # tool frame z = approach, y = closing (jido.urdf)
+    opening: 0.08
+    depth: 0.06
+    width: 0.08                    # gripper body 0.08 m
+    palm: 0.08

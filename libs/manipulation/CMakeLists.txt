@@ -1,0 +1,19 @@
+# Human-aware manipulation planner (thesis ch. 7): staged search over grasps x places x
+# orientations with the human's effort, KDL IK, FCL collision, Embree visibility, OMPL motion.
+# OMPL's exported link list names the boost development libraries (absent when only the runtime
+# is installed); the planner needs libompl itself only, which carries its boost dependencies.
+find_package(ompl REQUIRED)
+find_library(MANAVA_OMPL_LIBRARY NAMES ompl REQUIRED)
+file(GLOB MANIPULATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+manava_library(manipulation
+  SOURCES ${MANIPULATION_SOURCES}
+  PUBLIC_DEPS manava::perspective manava::world manava::core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS fmt::fmt orocos-kdl ${MANAVA_OMPL_LIBRARY} yaml-cpp)
+target_include_directories(manava_manipulation SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+
+manava_test(manipulation_test
+  SOURCES test/pipeline_test.cpp test/arm_kinematics_test.cpp test/params_test.cpp test/planner_test.cpp test/checkers.cpp
+  DEPS manava::manipulation fmt::fmt nlohmann_json::nlohmann_json LABELS scenario)
+manava_test(manipulation_slow_test
+  SOURCES test/agreement_slow_test.cpp
+  DEPS manava::manipulation LABELS slow)

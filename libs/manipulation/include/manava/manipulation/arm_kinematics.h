@@ -1,0 +1,67 @@
+// One robot arm as a KDL chain (liborocos-kdl) for inverse kinematics: random restarts of the
+// Levenberg-Marquardt solver, inside joint limits, bounded in time and attempts (the original
+// planner's randomized IK, 3000 tries, spec ch07 §2.7). Forward kinematics of the whole robot stays
+// with world::forwardKinematics; the chain only moves the arm's joints.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "manava/core/deadline.h"
+#include "manava/core/math.h"
+#include "manava/core/random.h"
+#include "manava/world/agent_model.h"
+
+namespace manava::manipulation {
+
+struct IkParams {
+  int restarts = 12;
+  int iterations = 150;
+  double tolerance = 0.002;
+  double budget_ms = 15;
+};
+
+class ArmKinematics {
+ public:
+  /// The chain from the robot's root link to `arm.hand_link`; joints not in the arm are frozen at
+  /// their values in q_ref (e.g. the PR2 torso lift).
+  ArmKinematics(const world::AgentModel& model, int arm, const Eigen::VectorXd& q_ref);
+  ~ArmKinematics();
+  ArmKinematics(ArmKinematics&&) noexcept;
+  ArmKinematics& operator=(ArmKinematics&&) noexcept;
+
+  int arm() const { return arm_; }
+  int dof() const { return static_cast<int>(q_index_.size()); }
+  /// Configuration-vector index of each arm joint, shoulder first.
+  const std::vector<int>& qIndex() const { return q_index_; }
+  double lower(int i) const { return lower_[i]; }
+  double upper(int i) const { return upper_[i]; }
+
+  /// Arm joints of a full configuration, and back.
+  Eigen::VectorXd armOf(const Eigen::VectorXd& q) const;
+  void setArm(Eigen::VectorXd& q, const Eigen::VectorXd& qa) const;
+
+  /// Hand-link pose in the robot's root frame (FK through KDL).
+  Pose handInRoot(const Eigen::VectorXd& qa) const;
+
+  /// Arm joints putting the hand link at X_RH (root frame), first from `seed`, then from random
+  /// starts drawn from `rng`, until a solution `accept`s (e.g. collision-free: the original
+  /// planner's randomized collision-free IK), the attempt count, the time budget or the deadline.
+  /// `rejected` counts solutions found but not accepted.
+  std::optional<Eigen::VectorXd> solve(const Pose& X_RH, const Eigen::VectorXd& seed, Rng& rng, const IkParams& p,
+                                       const Deadline& deadline,
+                                       const std::function<bool(const Eigen::VectorXd&)>& accept = {},
+                                       int* rejected = nullptr) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int arm_ = 0;
+  std::vector<int> q_index_;
+  std::vector<double> lower_, upper_;
+};
+
+}  // namespace manava::manipulation

@@ -1,0 +1,185 @@
+#include "manava/manipulation/params.h"
+
+#include "manava/core/file_io.h"
+#include "manava/core/yaml_input.h"
+
+namespace manava::manipulation {
+
+const char* taskName(TaskType t) {
+  switch (t) {
+    case TaskType::kShow: return "show";
+    case TaskType::kGive: return "give";
+    case TaskType::kMakeAccessible: return "make-accessible";
+    case TaskType::kHide: return "hide";
+    case TaskType::kPutAway: return "put-away";
+    case TaskType::kHideAway: return "hide-away";
+  }
+  return "show";
+}
+
+std::optional<TaskType> taskFromName(const std::string& name) {
+  for (TaskType t : kAllTasks)
+    if (name == taskName(t)) return t;
+  return std::nullopt;
+}
+
+namespace {
+
+perspective::Effort readEffort(const YamlValue& v, const perspective::EffortHierarchy& h, perspective::Ability a) {
+  perspective::Effort e;
+  const std::string s = v.asString();
+  if (!h.parse(a, s, e)) v.fail(std::string("an effort name of ") + perspective::abilityName(a), "'" + s + "'");
+  return e;
+}
+
+double readAngle(const YamlValue& v, double lo, double hi) {
+  const double d = v.asDouble();
+  if (d < lo || d > hi)
+    v.fail("an angle in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] deg", v.describe());
+  return deg2rad(d);
+}
+
+AbilityRule readRule(const YamlValue& v, bool allow_harder) {
+  const std::string s = allow_harder ? v.asEnum({"required", "forbidden", "harder", "ignore"})
+                                     : v.asEnum({"required", "forbidden", "ignore"});
+  if (s == "required") return AbilityRule::kRequired;
+  if (s == "forbidden") return AbilityRule::kForbidden;
+  if (s == "harder") return AbilityRule::kHarder;
+  return AbilityRule::kIgnore;
+}
+
+TaskSpec readTask(const YamlValue& v, TaskType t, const perspective::EffortHierarchy& h) {
+  using perspective::Ability;
+  v.allowOnly({"place", "human", "hidden_at", "robot", "grow", "front_tol", "top_tol", "wrist_tol",
+               "simultaneous_grasp", "visibility", "weight"});
+  TaskSpec s;
+  s.type = t;
+  s.place = v.at("place").asEnum({"hold", "support"}) == "hold" ? PlaceType::kHold : PlaceType::kSupport;
+  const YamlValue hu = v.at("human");
+  hu.allowOnly({"see", "reach"});
+  s.human_see = readRule(hu.at("see"), false);
+  s.human_reach = readRule(hu.at("reach"), true);
+  if (auto x = v.find("hidden_at")) s.hidden_at = readEffort(*x, h, Ability::kSee);
+  const YamlValue ro = v.at("robot");
+  ro.allowOnly({"see", "reach"});
+  s.robot_see = readEffort(ro.at("see"), h, Ability::kSee);
+  s.robot_reach = readEffort(ro.at("reach"), h, Ability::kReach);
+  s.grow = v.at("grow").asNonNegative();
+  if (s.grow > 4.0) v.at("grow").fail("a growth factor in [0, 4]", v.at("grow").describe());
+  if (auto x = v.find("front_tol")) s.front_tol = readAngle(*x, 0, 180);
+  if (auto x = v.find("top_tol")) s.top_tol = readAngle(*x, 0, 180);
+  if (auto x = v.find("wrist_tol")) s.wrist_tol = readAngle(*x, 0, 180);
+  s.simultaneous_grasp = v.at("simultaneous_grasp").asBool();
+  const YamlValue vis = v.at("visibility");
+  vis.allowOnly({"min", "max"});
+  s.vis_min = vis.at("min").asNonNegative();
+  s.vis_max = vis.at("max").asNonNegative();
+  if (s.vis_min > s.vis_max || s.vis_max > 1.0) vis.fail("0 <= min <= max <= 1", vis.describe());
+  s.weight_near_target = v.at("weight").asEnum({"near_target", "near_object"}) == "near_target";
+  return s;
+}
+
+HandParams readHand(const YamlValue& v, bool robot) {
+  if (robot)
+    v.allowOnly({"tool_from_grasp", "opening", "depth", "width", "palm"});
+  else
+    v.allowOnly({"opening", "depth", "width", "palm", "top_grasps"});
+  HandParams p;
+  p.opening = v.at("opening").asPositive();
+  p.depth = v.at("depth").asPositive();
+  p.width = v.at("width").asPositive();
+  p.palm = v.at("palm").asPositive();
+  if (auto t = v.find("top_grasps")) p.top_grasps = t->asBool();
+  if (robot) {
+    const Vec3 rpy = v.at("tool_from_grasp").asVec3();
+    p.X_GT = makePose(Vec3::Zero(), Vec3(deg2rad(rpy.x()), deg2rad(rpy.y()), deg2rad(rpy.z())));
+  }
+  return p;
+}
+
+int readCount(const YamlValue& v, int lo, int hi) {
+  const int n = v.asInt();
+  if (n < lo || n > hi) v.fail("an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", v.describe());
+  return n;
+}
+
+}  // namespace
+
+TaskSet loadTaskSet(const std::filesystem::path& file, const perspective::EffortHierarchy& h) {
+  using perspective::Ability;
+  const YamlValue root = loadYamlFile(file);
+  root.allowOnly({"effort_schedule", "tasks"});
+  TaskSet ts;
+  const YamlValue sched = root.at("effort_schedule");
+  if (sched.size() == 0) sched.fail("at least one effort step", "an empty list");
+  for (std::size_t i = 0; i < sched.size(); ++i) {
+    const YamlValue st = sched[i];
+    st.allowOnly({"see", "reach"});
+    EffortStep e{readEffort(st.at("see"), h, Ability::kSee), readEffort(st.at("reach"), h, Ability::kReach)};
+    if (static_cast<int>(e.see) >= perspective::kMapLevels || static_cast<int>(e.reach) >= perspective::kMapLevels)
+      st.fail("levels up to Whole_Body (maps are kept up to level 3)", st.describe());
+    ts.schedule.push_back(e);
+  }
+  const YamlValue tasks = root.at("tasks");
+  for (const std::string& k : tasks.keys()) {
+    const auto t = taskFromName(k);
+    if (!t) tasks.at(k).fail("one of show, give, make-accessible, hide, put-away, hide-away", "'" + k + "'");
+    ts.tasks[*t] = readTask(tasks.at(k), *t, h);
+  }
+  for (TaskType t : kAllTasks)
+    if (!ts.tasks.count(t)) tasks.fail(std::string("an entry for task ") + taskName(t), "none");
+  return ts;
+}
+
+PlannerParams loadPlannerParams(const std::filesystem::path& file) {
+  const YamlValue root = loadYamlFile(file);
+  root.allowOnly({"search", "ik", "motion", "visibility", "hands", "robots"});
+  PlannerParams p;
+  const YamlValue s = root.at("search");
+  s.allowOnly({"orientation_step", "placement_yaws", "max_facets", "place_offset", "max_places", "max_grasps"});
+  p.orientation_step = readAngle(s.at("orientation_step"), 5, 180);
+  p.placement_yaws = readCount(s.at("placement_yaws"), 1, 72);
+  p.max_facets = readCount(s.at("max_facets"), 1, 100);
+  p.place_offset = s.at("place_offset").asNonNegative();
+  p.max_places = readCount(s.at("max_places"), 1, 100000);
+  p.max_grasps = readCount(s.at("max_grasps"), 1, 1000);
+  const YamlValue ik = root.at("ik");
+  ik.allowOnly({"restarts", "iterations", "tolerance", "budget_ms"});
+  p.ik_restarts = readCount(ik.at("restarts"), 0, 10000);
+  p.ik_iterations = readCount(ik.at("iterations"), 1, 100000);
+  p.ik_tolerance = ik.at("tolerance").asPositive();
+  p.ik_budget_ms = ik.at("budget_ms").asPositive();
+  const YamlValue m = root.at("motion");
+  m.allowOnly(
+      {"approach", "lift", "planner_iterations", "planner_ms", "range", "check_step", "output_step", "joint_speed"});
+  p.approach = m.at("approach").asNonNegative();
+  p.lift = m.at("lift").asNonNegative();
+  p.planner_iterations = readCount(m.at("planner_iterations"), 1, 10000000);
+  p.planner_ms = m.at("planner_ms").asPositive();
+  p.range = m.at("range").asPositive();
+  p.check_step = m.at("check_step").asPositive();
+  p.output_step = m.at("output_step").asPositive();
+  p.joint_speed = m.at("joint_speed").asPositive();
+  const YamlValue vis = root.at("visibility");
+  vis.allowOnly({"samples"});
+  p.vis_samples = readCount(vis.at("samples"), 8, 100000);
+  const YamlValue hands = root.at("hands");
+  hands.allowOnly({"human"});
+  p.human_hand = readHand(hands.at("human"), false);
+  const YamlValue robots = root.at("robots");
+  for (const std::string& k : robots.keys()) p.robot_hands[k] = readHand(robots.at(k), true);
+  return p;
+}
+
+const TaskSet& defaultTaskSet() {
+  static const TaskSet ts =
+      loadTaskSet(dataDir() / "manipulation" / "tasks.yaml", perspective::defaultEffortHierarchy());
+  return ts;
+}
+
+const PlannerParams& defaultPlannerParams() {
+  static const PlannerParams p = loadPlannerParams(dataDir() / "manipulation" / "planner.yaml");
+  return p;
+}
+
+}  // namespace manava::manipulation
