@@ -14,6 +14,10 @@ target_include_directories(manava_manipulation SYSTEM PRIVATE ${orocos_kdl_INCLU
 manava_test(manipulation_test
   SOURCES test/pipeline_test.cpp test/arm_kinematics_test.cpp test/params_test.cpp test/planner_test.cpp test/checkers.cpp
   DEPS manava::manipulation fmt::fmt nlohmann_json::nlohmann_json LABELS scenario)
+manava_test(manipulation_cli_test SOURCES test/plan_cli_test.cpp DEPS manava::core nlohmann_json::nlohmann_json LABELS unit)
+if(TARGET manipulation_cli_test)
+  add_dependencies(manipulation_cli_test manava)
+endif()
 manava_test(manipulation_slow_test
   SOURCES test/agreement_slow_test.cpp
   DEPS manava::manipulation LABELS slow)
