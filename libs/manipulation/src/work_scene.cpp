@@ -53,6 +53,7 @@ void WorkScene::placeObject(const Pose& X_WO) {
 }
 
 void WorkScene::poseRobot(const Eigen::VectorXd& q) {
+  if (q.size() == scene_.agent(robot_).q.size() && q == scene_.agent(robot_).q) return;  // already there
   scene_.setAgentJoints(robot_, q);
   robot_dirty_ = true;
 }

@@ -65,6 +65,39 @@ TEST(Planner, GiveOnTheDefaultSceneIsReachableVisibleAndCollisionFree) {
   EXPECT_LT((X_WT.translation() - want.translation()).norm(), 0.005);
 }
 
+TEST(Planner, GiveLeavesRoomForTheHumansHand) {
+  // Fig. 7.14 e (B3): with Eq. 7.5 the robot holds a part of the bottle that leaves room for the
+  // human hand.
+  Fixture f(defaultScene());
+  PlanRequest req = f.request(TaskType::kGive, "bottle", "pr2", "human1");
+  req.simultaneous_grasp = false;
+  const Plan free = planTask(*f.engine, req);
+  req.simultaneous_grasp = true;
+  const Plan sc = planTask(*f.engine, req);
+  ASSERT_TRUE(free.outcome.ok());
+  ASSERT_TRUE(sc.outcome.ok());
+  const double half_h = 0.125, human_band = 0.05;  // the human hand is 10 cm wide (planner.yaml)
+  const double robot_band = 0.5 * defaultPlannerParams().robot_hands.at("pr2").width;
+  // Independent interval check along the bottle's axis: with SC a 10 cm free stretch remains on
+  // the side for a human side grasp; the unconstrained plan grasps closer to the middle.
+  const auto freeStretch = [&](const Plan& p) {
+    const bool side = std::abs(p.grasp.X_OG.linear().col(2).z()) < 1e-9;
+    const double lo =
+        side ? p.grasp.X_OG.translation().z() - robot_band : p.grasp.X_OG.translation().z() - p.grasp.standoff;
+    return std::max(lo + half_h, 0.0);  // room below the robot's hand
+  };
+  EXPECT_GE(freeStretch(sc), 2 * human_band - 1e-9);
+  // Eq. 7.5 removed the middle grasps from the set (they were in the unconstrained set).
+  std::int64_t removed = 0;
+  for (const auto& st : sc.stages)
+    if (st.name == "grasp_set" && st.rejected.count("no compatible human grasp remains"))
+      removed = st.rejected.at("no compatible human grasp remains");
+  EXPECT_GT(removed, 0);
+  // On this scene the unconstrained plan also ends high on the bottle (its middle grasps fail the
+  // pick or the wrist test first), so the d/e contrast of Fig. 7.14 is not asserted here.
+  EXPECT_TRUE(free.outcome.ok());
+}
+
 TEST(Planner, SameSeedSamePlanBitForBit) {
   Fixture f(defaultScene());
   PlanRequest req = f.request(TaskType::kShow, "bottle", "pr2", "human1");
