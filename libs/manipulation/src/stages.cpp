@@ -288,6 +288,12 @@ class Stages {
       const Vec3 sh = ctx_.X_WL0[static_cast<std::size_t>(sl)].translation();
       std::vector<std::pair<double, int>> ranked;
       for (int g : graspList(a, sink)) {
+        // A grasp whose pick already failed is not tried again at any place (cache per grasp).
+        const auto it = ctx_.picks.find({a, g});
+        if (it != ctx_.picks.end() && !it->second.failure.empty()) {
+          sink.reject("pick failed before (cached)");
+          continue;
+        }
         const Grasp& gr = ctx_.props.robot_grasps[static_cast<std::size_t>(g)];
         const Pose X0 = ctx_.X_WO0 * gr.X_OG, X1 = in.X_WO * gr.X_OG;
         ranked.emplace_back(angleBetween(X0.linear().col(2), X0.translation() - sh) +
@@ -296,12 +302,6 @@ class Stages {
       }
       std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
       for (const auto& [score, g] : ranked) {
-        // A grasp whose pick already failed is not tried again at any place (cache per grasp).
-        const auto it = ctx_.picks.find({a, g});
-        if (it != ctx_.picks.end() && !it->second.failure.empty()) {
-          sink.reject("pick failed before (cached)");
-          continue;
-        }
         Candidate c = in;
         c.arm = a;
         c.grasp = g;
