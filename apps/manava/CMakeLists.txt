@@ -7,8 +7,9 @@ set(MANAVA_CLI_FILES_situation cmd_facts.cpp cmd_bench_situation.cpp cmd_demo_si
 set(MANAVA_CLI_FILES_navigation cmd_navigate.cpp cmd_bench_navigation.cpp cmd_demo_navigation.cpp)
 set(MANAVA_CLI_FILES_guide cmd_guide.cpp cmd_bench_guide.cpp cmd_demo_guide.cpp)
 set(MANAVA_CLI_FILES_affordance cmd_affordances.cpp cmd_grasps.cpp cmd_bench_affordance.cpp)
-# Every layer with CLI files (the list the loop below walks): add a new layer here.
+set(MANAVA_CLI_FILES_manipulation cmd_plan.cpp cmd_bench_plan.cpp cmd_demo_plan.cpp)
 set(MANAVA_CLI_FILES_viewer cmd_view.cpp)
+# Every layer with CLI files (the list the loop below walks): add a new layer here.
 foreach(layer perspective situation affordance manipulation navigation guide viewer)
   if(NOT TARGET manava_${layer})
     foreach(f ${MANAVA_CLI_FILES_${layer}})
