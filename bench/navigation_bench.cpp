@@ -14,6 +14,7 @@
 
 namespace {
 using namespace manava::navigation;
+using manava::Deadline;
 
 struct Fixture {
   OccupancyGrid map;
@@ -49,10 +50,15 @@ const Fixture& fixture() {
   return f;
 }
 
+/// Plain A* at the robot radius, string-pulled: the in-binary reference of the ratios.
+ShortestPlanner plainAStar(const Fixture& f) {
+  return ShortestPlanner(f.map, f.structure, RuleSet{}.robot.radius_m, ShortestParams{.wall_margin_m = 0.0});
+}
+
 void BM_ShortestAStar(benchmark::State& st) {
   const Fixture& f = fixture();
-  SocialPlanner p(f.map, f.structure, RuleSet{});
-  for (auto _ : st) benchmark::DoNotOptimize(p.planShortest(f.request));
+  ShortestPlanner p = plainAStar(f);
+  for (auto _ : st) benchmark::DoNotOptimize(p.plan(f.request, Deadline::never()));
 }
 BENCHMARK(BM_ShortestAStar)->Unit(benchmark::kMillisecond);
 
@@ -61,18 +67,19 @@ void BM_SocialPlanCold(benchmark::State& st) {
   // the time includes the one Dijkstra over the map. Plain A* runs in the same loop for the ratio.
   const Fixture& f = fixture();
   SocialPlanner p(f.map, f.structure, RuleSet{});
+  ShortestPlanner astar_ref = plainAStar(f);
   double social = 0, astar = 0;
   for (auto _ : st) {
     st.PauseTiming();
     p.invalidateCaches();
     st.ResumeTiming();
-    const PlanResult s = p.plan(f.request);
+    const PlanResult s = p.plan(f.request, Deadline::never());
     st.PauseTiming();
-    const PlanResult a = p.planShortest(f.request);
+    const PlanResult a = astar_ref.plan(f.request, Deadline::never());
     social += s.plan_ms;
     astar += a.plan_ms;
     st.counters["static_iterations"] = s.static_iterations;
-    st.counters["ok"] = s.status == PlanStatus::kOk;
+    st.counters["ok"] = s.ok();
     st.ResumeTiming();
   }
   st.counters["ratio_vs_astar"] = astar > 0 ? social / astar : 0.0;
@@ -83,8 +90,8 @@ void BM_SocialPlanWarm(benchmark::State& st) {
   // The same request again: the goal field is cached, the path is read off by descent.
   const Fixture& f = fixture();
   SocialPlanner p(f.map, f.structure, RuleSet{});
-  p.plan(f.request);
-  for (auto _ : st) benchmark::DoNotOptimize(p.plan(f.request));
+  p.plan(f.request, Deadline::never());
+  for (auto _ : st) benchmark::DoNotOptimize(p.plan(f.request, Deadline::never()));
   st.counters["field_builds"] = p.costFieldStats().builds;
 }
 BENCHMARK(BM_SocialPlanWarm)->Unit(benchmark::kMillisecond);
@@ -93,7 +100,7 @@ void BM_SocialReplanWithPerson(benchmark::State& st) {
   // A replan from a point 5 m along the path with a person walking towards the robot 4 m ahead.
   const Fixture& f = fixture();
   SocialPlanner p(f.map, f.structure, RuleSet{});
-  const PlanResult base = p.planShortest(f.request);
+  const PlanResult base = plainAStar(f).plan(f.request, Deadline::never());
   PlanRequest r = f.request;
   const std::size_t k = std::min<std::size_t>(base.path_M.size() - 1, 100);
   r.start_M = base.path_M[k];
@@ -103,15 +110,15 @@ void BM_SocialReplanWithPerson(benchmark::State& st) {
   person.p_M = base.path_M[h];
   person.v_M = 0.9 * (base.path_M[k] - base.path_M[h]).normalized();
   r.people = {person};
-  p.plan(f.request);  // the robot planned to this goal when it set off: the field exists
+  p.plan(f.request, Deadline::never());  // the robot planned to this goal when it set off: the field exists
   int wrong = 0;
   for (auto _ : st) {
-    const PlanResult res = p.plan(r);
-    wrong += res.status != PlanStatus::kOk;
+    const PlanResult res = p.plan(r, Deadline::never());
+    wrong += !res.ok();
     benchmark::DoNotOptimize(res);
   }
   st.counters["field_builds"] = p.costFieldStats().builds;
-  st.counters["dynamic_milestones"] = static_cast<double>(p.plan(r).dynamic_milestones_M.size());
+  st.counters["dynamic_milestones"] = static_cast<double>(p.plan(r, Deadline::never()).dynamic_milestones_M.size());
   st.counters["not_ok"] = wrong;
 }
 BENCHMARK(BM_SocialReplanWithPerson)->Unit(benchmark::kMillisecond);
@@ -139,13 +146,13 @@ void BM_CrowdPlan(benchmark::State& st) {
   }
   const auto to_go = [&](const manava::Vec2& p) { return (goal - p).norm(); };
   const Fixture& f = fixture();
-  SocialPlanner reference(f.map, f.structure, RuleSet{});
+  ShortestPlanner reference = plainAStar(f);
   double crowd = 0, astar = 0;
   int expansions = 0;
   for (auto _ : st) {
     const CrowdPlan c = planner.plan(start, 0.0, 0.7, people, to_go, manava::Deadline::never());
     st.PauseTiming();
-    const PlanResult a = reference.planShortest(f.request);
+    const PlanResult a = reference.plan(f.request, Deadline::never());
     crowd += c.plan_ms;
     astar += a.plan_ms;
     expansions = c.expansions;

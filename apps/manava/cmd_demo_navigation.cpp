@@ -29,16 +29,18 @@ DemoSection navigationSection(const DemoContext& ctx) {
       const Metrics& m = run.metrics;
       s.text += fmt::format("{:<18} {:<9} {:>7} {:>10} {:>6}/{:<2} {:>11.2f} {:>10.0f} {:>8.2f}\n", name,
                             toString(kind), m.success ? "yes" : "no", m.collisions, m.correct_side_passes, m.passes,
-                            m.min_person_distance_m, m.weighted_discomfort, m.path_ratio);
+                            m.min_person_distance_m.value_or(0.0), m.weighted_discomfort, m.path_ratio.value_or(0.0));
       nlohmann::json j{{"scenario", name},
                        {"planner", toString(kind)},
                        {"success", m.success},
+                       {"reached", m.reached},
                        {"collisions", m.collisions},
                        {"passes", m.passes},
                        {"correct_side_passes", m.correct_side_passes},
-                       {"min_person_distance_m", m.min_person_distance_m},
+                       {"min_person_distance_m",
+                        m.min_person_distance_m ? nlohmann::json(*m.min_person_distance_m) : nlohmann::json(nullptr)},
                        {"weighted_discomfort", m.weighted_discomfort},
-                       {"path_ratio", m.path_ratio}};
+                       {"path_ratio", m.path_ratio ? nlohmann::json(*m.path_ratio) : nlohmann::json(nullptr)}};
       if (kind == PlannerKind::kSocial) {
         const std::string svg = "navigation_" + name + ".svg";
         writeFileAtomic(ctx.out_dir / svg,

@@ -1,17 +1,32 @@
 // `manava navigate MAP.yaml --from X,Y[,THETA] --to X,Y …`: one run of a planner in the simulator.
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "command.h"
 #include "manava/core/error.h"
 #include "manava/core/file_io.h"
+#include "manava/core/status.h"
 #include "manava/navigation/behaviours.h"
 #include "manava/navigation/controllers.h"
 #include "manava/navigation/metrics.h"
+#include "manava/navigation/reactive_people.h"
 #include "manava/navigation/scenarios.h"
 #include "manava/navigation/svg.h"
 
 namespace {
+
+/// A metric as JSON: integer counts, booleans, numbers, null for nothing-happened.
+nlohmann::json metricJson(const manava::navigation::MetricValue& v) {
+  using K = manava::navigation::MetricValue::Kind;
+  switch (v.kind) {
+    case K::kCount: return static_cast<long long>(v.value);
+    case K::kBool: return v.value != 0.0;
+    case K::kNumber: return v.value;
+    case K::kNull: return nullptr;
+  }
+  return nullptr;
+}
 
 std::vector<double> parseNumbers(const std::string& s, const std::string& opt, std::size_t lo, std::size_t hi) {
   std::vector<double> v;
@@ -42,7 +57,7 @@ MANAVA_COMMAND(
     "navigate", "plan and simulate a robot run on a ROS map with optional recorded people", 50,
     [](CLI::App& sub) -> manava::cli::Runner {
       struct Opts {
-        std::string map, from, to, humans, planner = "social", svg, rules, offset = "0,0";
+        std::string map, from, to, humans, planner = "social", svg, rules, params, offset = "0,0", people = "replay";
         double rotation_deg = 0.0, time_offset = 0.0, max_time = 90.0;
         bool json = false;
         std::uint64_t seed = 1;
@@ -55,8 +70,12 @@ MANAVA_COMMAND(
       sub.add_option("--humans-offset", o->offset, "X,Y added to the tracks (m)");
       sub.add_option("--humans-rotation", o->rotation_deg, "rotation of the tracks (deg)");
       sub.add_option("--humans-time", o->time_offset, "track time that becomes t = 0 (s)");
-      sub.add_option("--planner", o->planner, "social|shortest|voronoi|reactive")
-          ->check(CLI::IsMember({"social", "shortest", "voronoi", "reactive"}));
+      sub.add_option("--planner", o->planner, "social|predictive|dwa|social_force|reactive|shortest|voronoi")
+          ->check(CLI::IsMember({"social", "predictive", "dwa", "social_force", "reactive", "shortest", "voronoi"}));
+      sub.add_option("--people", o->people, "replay (recorded, never yield) | yielding (recorded, yield to the robot)")
+          ->check(CLI::IsMember({"replay", "yielding"}));
+      sub.add_option("--params", o->params,
+                     "controller parameters YAML (ControllerParams; default data/navigation/controller.yaml values)");
       sub.add_option("--rules", o->rules, "rule-set YAML (default data/navigation/rules.yaml)");
       sub.add_option("--svg", o->svg, "write an SVG picture");
       sub.add_option("--max-time", o->max_time, "simulated seconds");
@@ -65,6 +84,7 @@ MANAVA_COMMAND(
       return [o] {
         using namespace manava::navigation;
         const RuleSet rules = o->rules.empty() ? defaultRuleSet() : loadRuleSet(o->rules);
+        const ControllerParams cparams = o->params.empty() ? ControllerParams{} : loadControllerParams(o->params);
         Scenario s;
         s.name = "navigate";
         s.map = loadRosMap(o->map);
@@ -74,40 +94,64 @@ MANAVA_COMMAND(
         s.start.theta_rad = from.size() > 2 ? from[2] : 0.0;
         s.goal_M = {to[0], to[1]};
         s.max_time_s = o->max_time;
+        // Before simulating: a start or goal off the map, in a wall, in unknown space or in another
+        // free region than the start is the caller's mistake: exit 2 with the reason, at once.
+        if (const manava::Outcome ends = checkEndpoints(s.map, s.start.p_M, s.goal_M); !ends.ok()) {
+          std::fprintf(stderr, "manava navigate: %s: %s (map %s)\n", std::string(manava::toString(ends.status)).c_str(),
+                       ends.summary().c_str(), o->map.c_str());
+          return manava::exitCode(ends.status);
+        }
         if (!o->humans.empty()) {
           const auto off = parseNumbers(o->offset, "--humans-offset", 2, 2);
           TrackPlacement pl{{off[0], off[1]}, manava::deg2rad(o->rotation_deg), o->time_offset};
-          int dropped = 0;
-          for (const Track& t : placeTracks(loadTracksCsv(o->humans), pl)) {
+          // A recorded walker placed where this map has walls or unknown space would walk through
+          // them: each track is cut there and its free segments are kept (and counted).
+          ClipStats clip;
+          for (const Track& t : clipTracksToFree(placeTracks(loadTracksCsv(o->humans), pl), s.map, 5, &clip)) {
             if (t.end() < 0.0) continue;
-            // A recorded walker placed where this map has walls or unknown space would walk through
-            // them: such tracks are left out (and counted), as in the replay scenarios.
-            bool on_free = true;
-            for (const auto& q : t.p) on_free = on_free && !s.map.blocked(s.map.cellAt(q));
-            if (!on_free) {
-              ++dropped;
-              continue;
-            }
-            s.people.push_back(replayedPerson(t));
+            PersonSpec p = replayedPerson(t);
+            if (o->people == "yielding") p.kind = PersonSpec::Kind::kYieldingReplay;
+            s.people.push_back(std::move(p));
           }
-          if (dropped > 0) {
-            std::fprintf(
-                stderr,
-                "manava navigate: %d of the tracks cross blocked or unknown cells of the map and were left out\n",
-                dropped);
+          if (clip.samples_kept < clip.samples_in) {
+            std::fprintf(stderr,
+                         "manava navigate: tracks clipped to the map's free space: %d tracks -> %d free segments "
+                         "(%d dropped), %d of %d samples kept\n",
+                         clip.tracks_in, clip.segments_out, clip.tracks_dropped, clip.samples_kept, clip.samples_in);
           }
         }
-        const ScenarioRun r = runScenario(s, *plannerKindFromString(o->planner), rules, o->seed);
+        const ScenarioRun r = runScenario(s, *plannerKindFromString(o->planner), rules, o->seed, cparams);
+        // No first plan (e.g. no passage wide enough for the robot): the run stopped at once; say why.
+        if (!r.plans.empty() && !r.plans.front().ok()) {
+          const PlanResult& p = r.plans.front();
+          std::fprintf(stderr, "manava navigate: %s: %s (map %s)\n", std::string(manava::toString(p.status)).c_str(),
+                       p.failures.empty() ? "no path" : p.failures.front().format().c_str(), o->map.c_str());
+          return manava::exitCode(p.status);
+        }
         if (!o->svg.empty()) {
           manava::writeFileAtomic(o->svg, renderSvg(s.map, r.structure, rules, &r.sim, r.sim.last_path_M));
         }
+        // Rules the plans had to relax (C.3 when every way crosses a passage narrower than d3).
+        std::vector<std::string> relaxed;
+        for (const PlanResult& p : r.plans) {
+          for (const std::string& rule : p.relaxed_rules) {
+            if (std::find(relaxed.begin(), relaxed.end(), rule) != relaxed.end()) continue;
+            relaxed.push_back(rule);
+            for (const manava::FailureRecord& f : p.failures) {
+              if (f.constraint == rule)
+                std::fprintf(stderr, "manava navigate: %s relaxed: %s\n", rule.c_str(), f.message.c_str());
+            }
+          }
+        }
         nlohmann::json j;
         j["planner"] = o->planner;
+        j["relaxed_rules"] = relaxed;
+        j["params"] = manava::params::toJson(cparams);
+        j["plan_status"] = r.plans.empty() ? "none" : std::string(manava::toString(r.plans.front().status));
         j["seed"] = o->seed;
         j["path"] = nlohmann::json::array();
         for (const auto& sm : r.sim.robot) j["path"].push_back({{"x", sm.p_M.x()}, {"y", sm.p_M.y()}, {"t", sm.t_s}});
-        for (const auto& [k, v] : metricFields(r.metrics)) j["metrics"][k] = v;
-        j["metrics"]["success"] = r.metrics.success;
+        for (const auto& [k, v] : metricFields(r.metrics)) j["metrics"][k] = metricJson(v);
         j["events"] = nlohmann::json::array();
         for (const auto& e : r.sim.events) {
           j["events"].push_back({{"t", e.t_s},
@@ -121,12 +165,13 @@ MANAVA_COMMAND(
           std::printf("%s\n", j.dump(2).c_str());
         } else {
           std::printf(
-              "planner %s: %s in %.1f s, path %.2f m (shortest %.2f m), collisions %d, replans %d, weighted discomfort "
-              "%.1f\n",
-              o->planner.c_str(), r.metrics.success ? "reached the goal" : "did not reach the goal",
+              "planner %s: %s in %.1f s, path %.2f m (shortest %.2f m), collisions %d (+%d at a person's appearance), "
+              "SocNavBench success %s, replans %d, weighted discomfort %.1f\n",
+              o->planner.c_str(), r.metrics.reached ? "reached the goal" : "did not reach the goal",
               r.metrics.time_to_goal_s, r.metrics.path_length_m, r.metrics.shortest_length_m, r.metrics.collisions,
-              r.metrics.replans, r.metrics.weighted_discomfort);
+              r.metrics.collisions_at_appearance, r.metrics.success ? "yes" : "no", r.metrics.replans,
+              r.metrics.weighted_discomfort);
         }
-        return r.metrics.success ? 0 : 1;
+        return r.metrics.reached ? 0 : 1;
       };
     });

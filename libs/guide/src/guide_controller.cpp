@@ -25,10 +25,14 @@ std::vector<Vec2> planRoute(navigation::SocialPlanner& planner, const WorldView&
   for (std::size_t i = 0; i < view.people.size(); ++i) {
     if (static_cast<int>(i) != skip_person && view.visible[i]) rq.people.push_back(view.people[i]);
   }
-  rq.deadline = Deadline::never();  // deterministic runs: no wall-clock cut-off
   const double t0 = nowMs();
-  navigation::PlanResult r = planner.plan(rq);
-  if (r.status != navigation::PlanStatus::kOk || r.path_M.size() < 2) r = planner.planShortest(rq);
+  // Deterministic runs: no wall-clock cut-off.
+  navigation::PlanResult r = planner.plan(rq, Deadline::never());
+  if (!r.ok() || r.wait || r.path_M.size() < 2) {  // waiting is no route: the shortest one
+    navigation::ShortestPlanner shortest(view.known_map, view.structure, planner.rules().robot.radius_m,
+                                         navigation::ShortestParams{.wall_margin_m = 0.0});
+    r = shortest.plan(rq, Deadline::never());
+  }
   plan_ms.push_back(nowMs() - t0);
   if (r.path_M.size() < 2) return {from, to};
   return r.path_M;
@@ -85,6 +89,8 @@ GuideController::GuideController(GuideParams params, navigation::RuleSet rules, 
 void GuideController::reset(const WorldView& view, const Vec2& goal) {
   goal_ = goal;
   planner_ = std::make_unique<navigation::SocialPlanner>(view.known_map, view.structure, rules_);
+  shortest_ = std::make_unique<navigation::ShortestPlanner>(view.known_map, view.structure, rules_.robot.radius_m,
+                                                            navigation::ShortestParams{.wall_margin_m = 0.0});
   search_ = std::make_unique<navigation::GridSearch>(view.known_map, view.structure);
   sm_ = std::make_unique<StateMachine>(params_, GuideState::kGuide, view.t_s);
   belief_.clear();
@@ -137,7 +143,7 @@ void GuideController::planDeviation(const WorldView& view) {
   navigation::PlanRequest rq;
   rq.start_M = rec.meet.p_M;
   rq.goal_M = goal_;
-  const navigation::PlanResult route = planner_->planShortest(rq);
+  const navigation::PlanResult route = shortest_->plan(rq, Deadline::never());
   rec.intermediate_goal_M = intermediateGoal(
       view.known_map, rec.meet.p_M, route.path_M.size() >= 2 ? route.path_M : std::vector<Vec2>{rec.meet.p_M, goal_});
   rec.plan = deviationPoints(view.robot.p_M, rec.meet, rec.intermediate_goal_M, params_, *search_, radius);
@@ -178,7 +184,7 @@ void GuideController::planDeviation(const WorldView& view) {
   fetch_from_ = path.size() - 1;
   // After the last deviation point: continue toward the goal (human-fetching part).
   rq.start_M = path.back();
-  const navigation::PlanResult tail = planner_->planShortest(rq);
+  const navigation::PlanResult tail = shortest_->plan(rq, Deadline::never());
   for (std::size_t i = 1; i < tail.path_M.size(); ++i) path.push_back(tail.path_M[i]);
   follower_.setPath(path);
   plan_ms_.push_back(nowMs() - t0);
@@ -383,6 +389,8 @@ FollowPersonController::FollowPersonController(GuideParams params, navigation::R
 void FollowPersonController::reset(const WorldView& view, const Vec2& goal) {
   goal_ = goal;
   planner_ = std::make_unique<navigation::SocialPlanner>(view.known_map, view.structure, rules_);
+  shortest_ = std::make_unique<navigation::ShortestPlanner>(view.known_map, view.structure, rules_.robot.radius_m,
+                                                            navigation::ShortestParams{.wall_margin_m = 0.0});
   replan(view, goal_);
   if (person_ < static_cast<int>(view.people.size())) last_seen_ = view.people[static_cast<std::size_t>(person_)].p_M;
 }
@@ -392,7 +400,7 @@ void FollowPersonController::replan(const WorldView& view, const Vec2& to) {
   rq.start_M = view.robot.p_M;
   rq.goal_M = to;
   const double t0 = nowMs();
-  const navigation::PlanResult r = planner_->planShortest(rq);
+  const navigation::PlanResult r = shortest_->plan(rq, Deadline::never());
   plan_ms_.push_back(nowMs() - t0);
   follower_.setPath(r.path_M.size() >= 2 ? r.path_M : std::vector<Vec2>{view.robot.p_M, to});
   last_plan_ = view.t_s;

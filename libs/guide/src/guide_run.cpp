@@ -46,6 +46,29 @@ void checkFree(const navigation::OccupancyGrid& map, const navigation::Structure
   }
 }
 
+/// Contacts with and time in the personal space of the guided person (person 0).
+void personComfort(const GuideRun& run, const navigation::RuleSet& rules, GuideMetrics& m) {
+  if (run.sim.people.empty()) return;
+  const auto& R = run.sim.robot;
+  const auto& H = run.sim.people[0];
+  const double touch = rules.robot.radius_m + run.sim.person_radii[0];
+  bool was = false;
+  for (std::size_t k = 0; k < std::min(R.size(), H.size()); ++k) {
+    const bool now = H[k].active && (H[k].p_M - R[k].p_M).norm() < touch;
+    if (now && !was) ++m.person_contacts;
+    was = now;
+    if (!H[k].active || k == 0) continue;
+    navigation::PersonState h;
+    h.p_M = H[k].p_M;
+    h.v_M = H[k].v_M;
+    h.facing_rad = H[k].heading_rad;
+    h.radius_m = run.sim.person_radii[0];
+    const navigation::Zone z = rules.proximity.zoneOf(h.toLocal(R[k].p_M, rules.groups.moving_speed_mps));
+    if (z == navigation::Zone::kIntimate || z == navigation::Zone::kPersonal)
+      m.person_personal_time_s += H[k].t_s - H[k - 1].t_s;
+  }
+}
+
 GuideMetrics computeGuideMetrics(const GuideRun& run, const GuideParams& p, double shortest_m, bool has_truth,
                                  const navigation::OccupancyGrid& map) {
   GuideMetrics m;
@@ -172,7 +195,9 @@ json metricsJson(const GuideMetrics& m) {
           {"direct_time_s", m.direct_time_s},
           {"time_ratio", m.time_ratio},
           {"broke_off", m.broke_off},
-          {"min_person_distance_m", m.min_person_distance_m}};
+          {"min_person_distance_m", m.min_person_distance_m},
+          {"person_contacts", m.person_contacts},
+          {"person_personal_time_s", m.person_personal_time_s}};
 }
 
 }  // namespace
@@ -293,6 +318,7 @@ GuideRun runGuide(const GuideScenario& sc, ControllerKind kind, std::uint64_t se
   if (chaser) run.chase_starts = chaser->chases();
   if (guided) run.person_phases = guided->timeline();
   run.metrics = computeGuideMetrics(run, params, shortest, guided != nullptr, sim.knownMap());
+  personComfort(run, rules, run.metrics);
   return run;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "manava/core/file_io.h"
 
@@ -175,8 +176,8 @@ GuideParams loadGuideParams(const std::filesystem::path& path) { return guidePar
 
 GuideParams defaultGuideParams() { return loadGuideParams(dataDir() / "guide" / "guide.yaml"); }
 
-StateMachine::StateMachine(const GuideParams& params, GuideState initial, double t0)
-    : params_(params), state_(initial), entered_(t0) {
+StateMachine::StateMachine(GuideParams params, GuideState initial, double t0)
+    : params_(std::move(params)), state_(initial), entered_(t0) {
   history_.push_back({t0, initial, "start: joint commitment established"});
 }
 

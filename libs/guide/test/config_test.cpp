@@ -151,5 +151,24 @@ TEST(StateMachine, TimeoutAndPersistentDisengagement) {
   EXPECT_EQ(c2->state, GuideState::kDeviate);
 }
 
+// The machine keeps its own parameters: built from a temporary (which dies at the end of the
+// full expression) it still runs its table, and later changes to the caller's object do not
+// reach it. With a reference member this read freed memory (ASan: stack-use-after-scope).
+TEST(StateMachine, HoldsItsParametersByValue) {
+  StateMachine from_temporary(tiny());
+  TriggerValues tv;
+  tv[Trigger::kBeliefStop] = true;
+  const auto c = from_temporary.update(0.1, tv);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->state, GuideState::kWait);
+  EXPECT_EQ(from_temporary.params().transitions.size(), 4u);
+
+  GuideParams p = tiny();
+  StateMachine sm(p);
+  p.transitions.clear();  // the caller's copy changes; the machine's does not
+  EXPECT_TRUE(sm.update(0.1, tv));
+  EXPECT_EQ(sm.state(), GuideState::kWait);
+}
+
 }  // namespace
 }  // namespace manava::guide

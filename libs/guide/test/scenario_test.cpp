@@ -242,6 +242,36 @@ TEST(Guide, StandingPersonBesideTheRobotInTheDoorFacesItAndTheTourResumes) {
   }
 }
 
+// The guided person's comfort is measured (issue 16 #9): contact episodes and time in their
+// personal space, checked against a recount on the recorded trajectories.
+TEST(Guide, GuidedPersonContactsAndPersonalSpaceTimeAreMeasured) {
+  for (ControllerKind kind : {ControllerKind::kGuide, ControllerKind::kFollowPerson}) {
+    const GuideRun r = run("lag", 1, false, kind);
+    ASSERT_FALSE(r.sim.people.empty());
+    const auto& R = r.sim.robot;
+    const auto& H = r.sim.people[0];
+    int contacts = 0;
+    bool was = false;
+    double closest = 1e9;
+    for (std::size_t k = 0; k < std::min(R.size(), H.size()); ++k) {
+      const double d = (H[k].p_M - R[k].p_M).norm();
+      const bool now = H[k].active && d < rules().robot.radius_m + r.sim.person_radii[0];
+      contacts += now && !was;
+      was = now;
+      if (H[k].active) closest = std::min(closest, d);
+    }
+    EXPECT_EQ(r.metrics.person_contacts, contacts) << toString(kind);
+    EXPECT_GE(r.metrics.person_personal_time_s, 0.0);
+    // Someone walking behind a guide 1 m or closer is in its personal space at times; never more
+    // than the whole run.
+    EXPECT_LE(r.metrics.person_personal_time_s, r.metrics.total_time_s + 1e-9);
+    if (closest > 1.3) {
+      EXPECT_EQ(r.metrics.person_personal_time_s, 0.0);
+    }
+  }
+  EXPECT_EQ(run("lag").metrics.person_contacts, 0) << "the guide never touches the person it guides";
+}
+
 TEST(Guide, DeterministicForASeed) {
   const GuideRun a = run("random", 5, true);
   const GuideRun b = run("random", 5, true);

@@ -7,9 +7,44 @@
 
 namespace manava::navigation {
 
+ControllerParams loadControllerParams(const std::filesystem::path& path) {
+  return params::readYamlFile<ControllerParams>(path);
+}
+
+ControllerProfile ControllerProfile::of(PlannerKind kind) {
+  ControllerProfile p;
+  switch (kind) {
+    case PlannerKind::kSocial:
+      p.global = Global::kSocial;
+      p.plan_with_people = p.replan_on_conflict = p.crowd_mode = p.social_terms = true;
+      p.local = Local::kSafetyFilter;
+      break;
+    case PlannerKind::kPredictive: p.local = Local::kSafetyFilter; break;
+    case PlannerKind::kDwa: p.local = Local::kDwa; break;
+    case PlannerKind::kSocialForce: p.local = Local::kSocialForce; break;
+    case PlannerKind::kReactive: p.plan_with_people = p.people_as_obstacles = p.replan_on_point_collision = true; break;
+    case PlannerKind::kVoronoi: p.global = Global::kVoronoi; break;
+    case PlannerKind::kShortest: break;
+  }
+  return p;
+}
+
 NavigationController::NavigationController(PlannerKind kind, const RuleSet& rules, ControllerParams params,
                                            std::uint64_t seed)
-    : kind_(kind), rules_(rules), params_(params), seed_(seed) {}
+    : kind_(kind),
+      profile_(ControllerProfile::of(kind)),
+      rules_(rules),
+      params_(params),
+      seed_(seed),
+      safety_(rules,
+              [&] {
+                SafetyParams s = params.safety;
+                s.social = s.social && ControllerProfile::of(kind).social_terms;
+                return s;
+              }()),
+      dwa_(rules, params.dwa),
+      social_force_(rules, params.social_force),
+      tracker_(params.tracker) {}
 
 std::vector<PersonState> NavigationController::visiblePeople(const WorldView& view) const {
   std::vector<PersonState> out;
@@ -20,10 +55,30 @@ std::vector<PersonState> NavigationController::visiblePeople(const WorldView& vi
 }
 
 std::vector<Vec2> NavigationController::remainingPath(const WorldView& view) const {
-  std::vector<Vec2> rest{view.robot.p_M};
-  for (std::size_t i = progress_ + 1; i < path_.size(); ++i) rest.push_back(path_[i]);
-  if (rest.size() < 2) rest.push_back(goal_);
-  return rest;
+  return tracker_.remaining(view.robot.p_M, goal_);
+}
+
+PlanResult NavigationController::planOnce(const WorldView& view, const PlanRequest& req) {
+  const Deadline dl = Deadline::in(params_.plan_deadline_s);
+  if (!profile_.people_as_obstacles || req.people.empty()) return planner_->plan(req, dl);
+  // PRR: people are obstacles at their current positions, inflated by both radii.
+  std::vector<std::uint8_t> blocked(view.known_map.size(), 0);
+  for (const PersonState& p : req.people) {
+    const double rad = p.radius_m + rules_.robot.radius_m + params_.reactive_collision_margin_m;
+    const Cell lo = view.known_map.cellAt(p.p_M - Vec2::Constant(rad));
+    const Cell hi = view.known_map.cellAt(p.p_M + Vec2::Constant(rad));
+    for (int y = lo.y; y <= hi.y; ++y) {
+      for (int x = lo.x; x <= hi.x; ++x) {
+        if (view.known_map.inside({x, y}) && (view.known_map.centre({x, y}) - p.p_M).norm() <= rad &&
+            (view.known_map.centre({x, y}) - view.robot.p_M).norm() > rules_.robot.radius_m) {
+          blocked[static_cast<std::size_t>(view.known_map.index({x, y}))] = 1;
+        }
+      }
+    }
+  }
+  PlanResult r = shortest_->plan(req, dl, &blocked);
+  if (!r.ok()) r = shortest_->plan(req, dl);  // boxed in: keep the shortest path
+  return r;
 }
 
 void NavigationController::replan(const WorldView& view, const std::string& reason, std::vector<SimEvent>& events,
@@ -31,36 +86,11 @@ void NavigationController::replan(const WorldView& view, const std::string& reas
   PlanRequest req;
   req.start_M = view.robot.p_M;
   req.start_velocity_M = view.robot.velocity();
+  req.start_heading_rad = view.robot.theta_rad;
   req.goal_M = goal_;
-  req.deadline = Deadline::in(params_.plan_deadline_s);
   req.seed = seed_;
-  if (with_people) req.people = visiblePeople(view);
-  PlanResult r;
-  if (kind_ == PlannerKind::kSocial) {
-    r = planner_->plan(req);
-  } else if (kind_ == PlannerKind::kVoronoi) {
-    r = planner_->planVoronoi(req);
-  } else if (kind_ == PlannerKind::kReactive && with_people) {
-    // PRR: people are obstacles at their current positions, inflated by both radii.
-    std::vector<std::uint8_t> blocked(view.known_map.size(), 0);
-    for (const PersonState& p : req.people) {
-      const double rad = p.radius_m + rules_.robot.radius_m + params_.reactive_collision_margin_m;
-      const Cell lo = view.known_map.cellAt(p.p_M - Vec2::Constant(rad));
-      const Cell hi = view.known_map.cellAt(p.p_M + Vec2::Constant(rad));
-      for (int y = lo.y; y <= hi.y; ++y) {
-        for (int x = lo.x; x <= hi.x; ++x) {
-          if (view.known_map.inside({x, y}) && (view.known_map.centre({x, y}) - p.p_M).norm() <= rad &&
-              (view.known_map.centre({x, y}) - view.robot.p_M).norm() > rules_.robot.radius_m) {
-            blocked[static_cast<std::size_t>(view.known_map.index({x, y}))] = 1;
-          }
-        }
-      }
-    }
-    r = planner_->planShortest(req, &blocked);
-    if (r.status != PlanStatus::kOk) r = planner_->planShortest(req);  // boxed in: keep the shortest path
-  } else {
-    r = planner_->planShortest(req);
-  }
+  if (with_people && profile_.plan_with_people) req.people = visiblePeople(view);
+  PlanResult r = planOnce(view, req);
   plan_ms_.push_back(r.plan_ms);
   if (!reason.empty()) {
     ++replans_;
@@ -70,30 +100,50 @@ void NavigationController::replan(const WorldView& view, const std::string& reas
     if (e.type == "replan") continue;  // the controller's own replan event already counts it
     events.push_back({view.t_s, e.type, e.reason, e.person, e.side, e.distance_m});
   }
-  waiting_ = r.status == PlanStatus::kWait;
-  if (r.status == PlanStatus::kOk || r.status == PlanStatus::kWait) {
-    if (!r.path_M.empty()) {
-      path_ = r.path_M;
-      progress_ = 0;
-    }
-  }
+  if (!r.ok()) events.push_back({view.t_s, "plan_failed", std::string(toString(r.status)), -1, "", 0.0});
+  waiting_ = r.ok() && r.wait;
+  if (r.ok() && !r.path_M.empty()) tracker_.setPath(r.path_M);
   last_replan_ = view.t_s;
   plans_.push_back(std::move(r));
 }
 
 void NavigationController::reset(const WorldView& view, const Vec2& goal) {
-  planner_ = std::make_unique<SocialPlanner>(view.known_map, view.structure, rules_);
-  crowd_ = std::make_unique<CrowdPlanner>(view.known_map, view.structure, rules_, params_.crowd.planner);
+  shortest_ =
+      std::make_unique<ShortestPlanner>(view.known_map, view.structure, rules_.robot.radius_m, params_.shortest);
+  social_ = nullptr;
+  switch (profile_.global) {
+    case ControllerProfile::Global::kSocial: {
+      auto sp = std::make_unique<SocialPlanner>(view.known_map, view.structure, rules_);
+      social_ = sp.get();
+      planner_ = std::move(sp);
+      break;
+    }
+    case ControllerProfile::Global::kVoronoi:
+      planner_ = std::make_unique<VoronoiPlanner>(view.known_map, view.structure, rules_.robot.radius_m);
+      break;
+    case ControllerProfile::Global::kShortest:
+      planner_ =
+          std::make_unique<ShortestPlanner>(view.known_map, view.structure, rules_.robot.radius_m, params_.shortest);
+      break;
+  }
+  if (profile_.crowd_mode)
+    crowd_ = std::make_unique<CrowdPlanner>(view.known_map, view.structure, rules_, params_.crowd.planner);
   in_crowd_ = false;
   crowd_planned_at_ = -1e9;
   goal_ = goal;
-  path_.clear();
-  progress_ = 0;
+  tracker_.clear();
   plan_ms_.clear();
   plans_.clear();
   replans_ = 0;
   pending_.clear();
-  replan(view, "", pending_, kind_ == PlannerKind::kSocial);  // its events are reported at the first step
+  // The first plan sees people only for the social robot (the PRR starts from the map's path).
+  replan(view, "", pending_, profile_.replan_on_conflict);  // its events are reported at the first step
+}
+
+bool NavigationController::gaveUp() const {
+  if (plans_.empty() || !tracker_.path().empty() || in_crowd_) return false;
+  const Status s = plans_.back().status;
+  return s == Status::kInvalidStart || s == Status::kInvalidGoal || s == Status::kInfeasible;
 }
 
 bool NavigationController::reactiveCollisionPredicted(const WorldView& view) const {
@@ -114,8 +164,9 @@ bool NavigationController::reactiveCollisionPredicted(const WorldView& view) con
 }
 
 bool NavigationController::pathBlocked(const WorldView& view) const {
-  for (std::size_t i = progress_; i < path_.size(); i += 2) {
-    if (view.structure.clearance(view.known_map, path_[i]) < rules_.robot.radius_m) return true;
+  const std::vector<Vec2>& path = tracker_.path();
+  for (std::size_t i = tracker_.progress(); i < path.size(); i += 2) {
+    if (view.structure.clearance(view.known_map, path[i]) < rules_.robot.radius_m) return true;
   }
   return false;
 }
@@ -123,14 +174,13 @@ bool NavigationController::pathBlocked(const WorldView& view) const {
 RobotCommand NavigationController::control(const WorldView& view, std::vector<SimEvent>& events) {
   events.insert(events.end(), pending_.begin(), pending_.end());
   pending_.clear();
-  if (view.map_changed && pathBlocked(view)) replan(view, "obstacle", events, kind_ == PlannerKind::kSocial);
+  if (view.map_changed && pathBlocked(view)) replan(view, "obstacle", events, profile_.replan_on_conflict);
   if (updateCrowdMode(view, events)) return followCrowdPlan(view);
   if (view.t_s - last_check_ >= params_.check_period_s - 1e-9) {
     last_check_ = view.t_s;
     const bool may_replan = view.t_s - last_replan_ >= params_.min_replan_interval_s - 1e-9;
-    if (kind_ == PlannerKind::kSocial && may_replan) {
-      const std::vector<PersonState> people = visiblePeople(view);
-      const Conflict c = planner_->firstConflict(remainingPath(view), people);
+    if (profile_.replan_on_conflict && may_replan) {
+      const Conflict c = social_->firstConflict(remainingPath(view), visiblePeople(view));
       if (c.kind != Conflict::Kind::kNone || waiting_) {
         const char* why = c.kind == Conflict::Kind::kNone
                               ? "wait"
@@ -139,47 +189,20 @@ RobotCommand NavigationController::control(const WorldView& view, std::vector<Si
                                                                             : "wrong_side");
         replan(view, why, events, true);
       }
-    } else if (kind_ == PlannerKind::kReactive && may_replan && reactiveCollisionPredicted(view)) {
+    } else if (profile_.replan_on_point_collision && may_replan && reactiveCollisionPredicted(view)) {
       replan(view, "collision_predicted", events, true);
     }
-    if (!path_.empty() && may_replan && progress_ < path_.size() &&
-        (path_[progress_] - view.robot.p_M).norm() > params_.deviation_replan_m) {
-      replan(view, "deviation", events, kind_ == PlannerKind::kSocial || kind_ == PlannerKind::kReactive);
+    const std::vector<Vec2>& path = tracker_.path();
+    if (!path.empty() && may_replan && tracker_.progress() < path.size() &&
+        (path[tracker_.progress()] - view.robot.p_M).norm() > params_.deviation_replan_m) {
+      replan(view, "deviation", events, true);
     }
   }
   return follow(view);
 }
 
-RobotCommand NavigationController::follow(const WorldView& view) {
-  if (path_.empty()) return {};
+RobotCommand NavigationController::stopForBodyAhead(const WorldView& view, RobotCommand cmd) const {
   const Vec2 p = view.robot.p_M;
-  // Progress: nearest path sample within a window ahead (monotone, so loops are not skipped).
-  std::size_t best = progress_;
-  double best_d = 1e18;
-  for (std::size_t i = progress_; i < std::min(path_.size(), progress_ + 60); ++i) {
-    const double d = (path_[i] - p).norm();
-    if (d < best_d) {
-      best_d = d;
-      best = i;
-    }
-  }
-  progress_ = best;
-  std::size_t look = progress_;
-  while (look + 1 < path_.size() && (path_[look] - p).norm() < params_.lookahead_m) ++look;
-  const Vec2 target = path_[look];
-  const double err = wrapAngle(std::atan2(target.y() - p.y(), target.x() - p.x()) - view.robot.theta_rad);
-  RobotCommand cmd;
-  cmd.w_rps = params_.turn_gain * err;
-  const double to_goal = (goal_ - p).norm();
-  cmd.v_mps = rules_.robot.nominal_speed_mps * std::max(0.0, std::cos(err)) * std::min(1.0, to_goal / 0.6 + 0.2);
-  if (std::abs(err) > 1.0) cmd.v_mps = 0.0;  // turn in place first
-  if (waiting_) cmd.v_mps = 0.0;
-  if (kind_ == PlannerKind::kSocial && params_.safety.enabled) {
-    std::size_t far = look;
-    while (far + 1 < path_.size() && (path_[far] - p).norm() < params_.safety.carrot_m) ++far;
-    return safetyFilter(view, cmd, path_[far]);
-  }
-  // Safety layer of the baselines: stop for a body right ahead.
   const Vec2 fwd(std::cos(view.robot.theta_rad), std::sin(view.robot.theta_rad));
   for (std::size_t i = 0; i < view.people.size(); ++i) {
     if (!view.visible[i]) continue;
@@ -190,9 +213,26 @@ RobotCommand NavigationController::follow(const WorldView& view) {
   return cmd;
 }
 
+RobotCommand NavigationController::follow(const WorldView& view) {
+  if (tracker_.path().empty()) return {};
+  RobotCommand cmd = tracker_.command(view.robot, goal_, rules_.robot.nominal_speed_mps);
+  if (waiting_) cmd.v_mps = 0.0;
+  const Vec2& p = view.robot.p_M;
+  switch (profile_.local) {
+    case ControllerProfile::Local::kSafetyFilter:
+      if (params_.safety.enabled) return safety_.filter(view, cmd, tracker_.pointAhead(p, params_.safety.carrot_m));
+      break;
+    case ControllerProfile::Local::kDwa: return dwa_.command(view, tracker_.pointAhead(p, params_.carrot_m));
+    case ControllerProfile::Local::kSocialForce:
+      return social_force_.command(view, tracker_.pointAhead(p, params_.carrot_m));
+    case ControllerProfile::Local::kStopAhead: break;
+  }
+  return stopForBodyAhead(view, cmd);
+}
+
 bool NavigationController::updateCrowdMode(const WorldView& view, std::vector<SimEvent>& events) {
   const CrowdRules& C = rules_.crowd;
-  if (kind_ != PlannerKind::kSocial || !C.enabled) return false;
+  if (!profile_.crowd_mode || !C.enabled) return false;
   int near = 0;
   for (std::size_t i = 0; i < view.people.size(); ++i) {
     if (view.visible[i] && (view.people[i].p_M - view.robot.p_M).norm() <= C.radius_m) ++near;
@@ -209,8 +249,8 @@ bool NavigationController::updateCrowdMode(const WorldView& view, std::vector<Si
   if (in_crowd_ && view.t_s - crowd_planned_at_ >= params_.crowd.replan_s - 1e-9) {
     // Distance to go from the social planner's cached goal field (walls included); straight-line
     // distance when that field is not there (e.g. a goal on the grid's outer ring).
-    const bool field = std::isfinite(planner_->distanceToGoal(goal_));
-    const auto to_go = [&](const Vec2& p) { return field ? planner_->distanceToGoal(p) : (goal_ - p).norm(); };
+    const bool field = social_ && std::isfinite(social_->distanceToGoal(goal_));
+    const auto to_go = [&](const Vec2& p) { return field ? social_->distanceToGoal(p) : (goal_ - p).norm(); };
     crowd_plan_ = crowd_->plan(view.robot.p_M, view.robot.theta_rad, view.robot.v_mps, visiblePeople(view), to_go,
                                Deadline::in(params_.plan_deadline_s));
     crowd_planned_at_ = view.t_s;
@@ -221,7 +261,8 @@ bool NavigationController::updateCrowdMode(const WorldView& view, std::vector<Si
 
 RobotCommand NavigationController::followCrowdPlan(const WorldView& view) {
   const CrowdPlan& cp = crowd_plan_;
-  if (cp.p_M.size() < 2) return safetyFilter(view, {0.0, 0.0}, goal_);
+  const bool filter = params_.safety.enabled;
+  if (cp.p_M.size() < 2) return filter ? safety_.filter(view, {0.0, 0.0}, goal_) : RobotCommand{0.0, 0.0};
   const double step = params_.crowd.planner.step_s;
   const auto k =
       std::min(cp.p_M.size() - 2, static_cast<std::size_t>(std::max(0.0, (view.t_s - crowd_planned_at_) / step)));
@@ -229,11 +270,11 @@ RobotCommand NavigationController::followCrowdPlan(const WorldView& view) {
   RobotCommand cmd;
   if (u.norm() > 0.05) {
     const double err = wrapAngle(std::atan2(u.y(), u.x()) - view.robot.theta_rad);
-    cmd.w_rps = params_.turn_gain * err;
-    cmd.v_mps = std::abs(err) > 1.0 ? 0.0 : u.norm() * std::max(0.0, std::cos(err));
+    cmd.w_rps = params_.tracker.turn_gain * err;
+    cmd.v_mps = std::abs(err) > params_.tracker.turn_in_place_rad ? 0.0 : u.norm() * std::max(0.0, std::cos(err));
   }
   const Vec2 carrot = cp.p_M[std::min(cp.p_M.size() - 1, k + 4)];
-  return params_.safety.enabled ? safetyFilter(view, cmd, carrot) : cmd;
+  return filter ? safety_.filter(view, cmd, carrot) : cmd;
 }
 
 }  // namespace manava::navigation

@@ -240,8 +240,23 @@ CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double spe
   // the deepest layer reached.
   CrowdPlan out;
   const int end = result >= 0 ? result : best;
-  out.ok = end > 0;
   out.expansions = expansions;
+  if (result >= 0) {
+    out.status = Status::kExact;
+  } else if (end > 0) {
+    out.status = Status::kApproximate;
+    out.failures.push_back({"crowd",
+                            expansions >= params_.max_expansions ? "max_expansions" : "deadline",
+                            {{"expansions", expansions}, {"layer", nodes_[static_cast<std::size_t>(end)].layer}},
+                            "stopped before the horizon: the best partial path is kept"});
+  } else if (deadline.expired()) {
+    out.status = Status::kTimeout;
+    out.failures.push_back({"crowd", "deadline", {{"expansions", expansions}}, "the deadline passed before any step"});
+  } else {
+    out.status = Status::kInfeasible;
+    out.failures.push_back(
+        {"crowd", "contact_gap", {{"expansions", expansions}}, "every step from the start collides"});
+  }
   for (int i = end; i >= 0; i = nodes_[static_cast<std::size_t>(i)].parent) {
     out.p_M.push_back(nodes_[static_cast<std::size_t>(i)].p);
     out.t_s.push_back(nodes_[static_cast<std::size_t>(i)].layer * params_.step_s);
@@ -250,6 +265,41 @@ CrowdPlan CrowdPlanner::plan(const Vec2& start_M, double heading_rad, double spe
   std::reverse(out.t_s.begin(), out.t_s.end());
   out.cost = nodes_[static_cast<std::size_t>(end)].g;
   out.plan_ms = watch.elapsedMs();
+  return out;
+}
+
+}  // namespace manava::navigation
+
+namespace manava::navigation {
+
+PlanResult CrowdPlanner::plan(const PlanRequest& req, const Deadline& deadline) {
+  PlanResult out;
+  if (deadline.expired()) {
+    out.status = Status::kTimeout;
+    out.failures.push_back({"start", "deadline", {}, "the deadline had passed before planning started"});
+    return out;
+  }
+  const Outcome ends = checkEndpoints(grid_, req.start_M, req.goal_M);
+  if (!ends.ok()) {
+    out.status = ends.status;
+    out.failures = ends.failures;
+    return out;
+  }
+  const Vec2 goal = req.goal_M;
+  const CrowdPlan cp = plan(
+      req.start_M, req.start_heading_rad, req.start_velocity_M.norm(), req.people,
+      [goal](const Vec2& p) { return (goal - p).norm(); }, deadline);
+  out.status = cp.status;
+  out.failures = cp.failures;
+  out.plan_ms = cp.plan_ms;
+  if (cp.ok()) {
+    for (std::size_t i = 0; i < cp.p_M.size(); ++i) {
+      if (i == 0 || (cp.p_M[i] - out.path_M.back()).norm() > 1e-9) out.path_M.push_back(cp.p_M[i]);
+    }
+    if (out.path_M.size() < 2) out.path_M.push_back(out.path_M.back());  // waiting in place
+    out.milestones_M = out.path_M;
+    out.length_m = polylineLength(out.path_M);
+  }
   return out;
 }
 

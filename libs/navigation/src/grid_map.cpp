@@ -76,7 +76,8 @@ struct PgmReader {
     if (start == pos)
       fail(std::string("a decimal integer (") + what + ")",
            pos < s.size() ? "'" + s.substr(pos, 1) + "'" : "end of file");
-    return std::stoi(s.substr(start, std::min<std::size_t>(pos - start, 9)));
+    if (pos - start > 9) fail(std::string("a ") + what + " below 10^9", "'" + s.substr(start, pos - start) + "'");
+    return std::stoi(s.substr(start, pos - start));
   }
 };
 
@@ -97,12 +98,19 @@ PgmImage parsePgm(const std::string& bytes, const std::string& name) {
     r.fail("a positive width and height", std::to_string(img.width) + "x" + std::to_string(img.height));
   if (img.maxval <= 0 || img.maxval > 255) r.fail("maxval in 1..255 (8-bit grey)", std::to_string(img.maxval));
   const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+  // The header is checked against what the file holds before anything is allocated: a binary
+  // raster needs n bytes after the one separating whitespace byte, an ASCII one at least a digit
+  // and a separator per pixel (so a 50000 x 50000 header on a 1 KB file fails at once).
+  const std::size_t body = bytes.size() - std::min(bytes.size(), r.pos + (binary ? 1 : 0));
+  const std::size_t need = binary ? n : 2 * n - 1;
+  if (body < need) {
+    r.fail(std::to_string(img.width) + "x" + std::to_string(img.height) + " pixels (" + std::to_string(need) +
+               (binary ? " bytes" : " bytes at least") + " of pixel data)",
+           std::to_string(body) + " bytes");
+  }
   img.pixels.resize(n);
   if (binary) {
     ++r.pos;  // exactly one whitespace byte separates the header from the raster
-    if (bytes.size() < r.pos + n)
-      r.fail(std::to_string(n) + " bytes of pixel data",
-             std::to_string(bytes.size() - std::min(bytes.size(), r.pos)) + " bytes");
     for (std::size_t i = 0; i < n; ++i) img.pixels[i] = static_cast<std::uint8_t>(bytes[r.pos + i]);
   } else {
     for (std::size_t i = 0; i < n; ++i) {

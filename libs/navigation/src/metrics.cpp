@@ -1,9 +1,11 @@
 #include "manava/navigation/metrics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
+#include "manava/navigation/behaviours.h"
 #include "path_util.h"
 
 namespace manava::navigation {
@@ -228,6 +230,106 @@ void motionMetrics(const std::vector<TrajectorySample>& robot, double dt, Metric
     last = h;
   }
   m.path_irregularity_rad_per_m = m.path_length_m > 1e-9 ? turn / m.path_length_m : 0.0;
+  // Speed and acceleration from positions (the recorded velocities are the commands' result).
+  double speed_sum = 0.0, accel_sum = 0.0, prev_speed = 0.0;
+  Vec2 prev_v = Vec2::Zero();
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    const Vec2 v = (p[k] - p[k - 1]) / dt;
+    const double sp = v.norm();
+    speed_sum += sp;
+    m.max_speed_mps = std::max(m.max_speed_mps, sp);
+    if (sp < Metrics::kStillMps) m.time_not_moving_s += dt;
+    if (k >= 2) {
+      const double a = (v - prev_v).norm() / dt;
+      accel_sum += a;
+      m.max_accel_mps2 = std::max(m.max_accel_mps2, a);
+    }
+    prev_v = v;
+    prev_speed = sp;
+  }
+  (void)prev_speed;
+  if (p.size() >= 2) m.mean_speed_mps = speed_sum / static_cast<double>(p.size() - 1);
+  if (p.size() >= 3) m.mean_accel_mps2 = accel_sum / static_cast<double>(p.size() - 2);
+}
+
+/// Per step, the most intimate zone any active person has the robot in; shares of the run.
+void zoneShares(const MetricsContext& c, const std::vector<TrajectorySample>& robot,
+                const std::vector<std::vector<TrajectorySample>>& people, const std::vector<double>& radii,
+                Metrics& m) {
+  if (robot.empty()) return;
+  const double moving = c.rules.groups.moving_speed_mps;
+  std::array<int, 4> count{};  // intimate, personal, social, public
+  for (std::size_t k = 0; k < robot.size(); ++k) {
+    int best = 3;
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      if (k >= people[i].size() || !people[i][k].active) continue;
+      const Vec2 q = personAt(people[i][k], radii[i]).toLocal(robot[k].p_M, moving);
+      const Zone z = c.rules.proximity.zoneOf(q);
+      best = std::min(best, z == Zone::kIntimate ? 0 : z == Zone::kPersonal ? 1 : z == Zone::kSocial ? 2 : 3);
+    }
+    ++count[static_cast<std::size_t>(best)];
+  }
+  const double n = static_cast<double>(robot.size());
+  m.intimate_share = count[0] / n;
+  m.personal_share = count[1] / n;
+  m.social_share = count[2] / n;
+  m.public_share = count[3] / n;
+}
+
+/// The robot term of the social-force model (behaviours.h defaults) on each person, integrated.
+void socialWork(const std::vector<TrajectorySample>& robot, const std::vector<std::vector<TrajectorySample>>& people,
+                const std::vector<double>& radii, Metrics& m) {
+  const SocialForceParams sf;
+  constexpr double kRobotRadius = 0.3;  // as SocialForceBehaviour sees the robot
+  if (robot.size() < 2) return;
+  const double dt = robot[1].t_s - robot[0].t_s;
+  for (std::size_t k = 0; k < robot.size(); ++k) {
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      if (k >= people[i].size() || !people[i][k].active) continue;
+      const double d = (people[i][k].p_M - robot[k].p_M).norm();
+      if (d > 5.0) continue;
+      m.social_work += dt * sf.robot_strength * std::exp((radii[i] + kRobotRadius - d) / sf.robot_range_m);
+    }
+  }
+}
+
+/// What the robot did to people who react: deviation from and delay against their undisturbed
+/// motion, time stood still (the simulator records both for reacting behaviours).
+void peopleEffect(const SimResult& run, double /*dt*/, Metrics& m) {
+  for (std::size_t i = 0; i < run.people_effect.size(); ++i) {
+    const PersonEffect& e = run.people_effect[i];
+    if (!e.reacts) continue;
+    m.people_deviation_m += e.mean_deviation_m;
+    m.people_delay_s += e.delay_s;
+    m.people_stopped_time_s += e.stopped_s;
+  }
+}
+
+/// Entries of the robot into the shared space of a group (two or more people standing or walking
+/// together, extractGroups): one per entry episode per group membership set.
+int groupIntrusions(const MetricsContext& c, const std::vector<TrajectorySample>& robot,
+                    const std::vector<std::vector<TrajectorySample>>& people, const std::vector<double>& radii) {
+  int count = 0;
+  bool inside_prev = false;
+  for (std::size_t k = 0; k < robot.size(); k += 2) {  // every 0.2 s is enough for entries
+    std::vector<PersonState> now;
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      if (k < people[i].size() && people[i][k].active) now.push_back(personAt(people[i][k], radii[i]));
+    }
+    bool inside = false;
+    if (now.size() >= 2) {
+      for (const PersonGroup& g : extractGroups(now, c.rules.groups, c.rules.proximity)) {
+        if (g.members.size() < 2) continue;
+        // The o-space: the disc around the members' centroid reaching to the farthest member.
+        double reach = 0.0;
+        for (int mi : g.members) reach = std::max(reach, (now[static_cast<std::size_t>(mi)].p_M - g.centre_M).norm());
+        inside = inside || (robot[k].p_M - g.centre_M).norm() < reach;
+      }
+    }
+    if (inside && !inside_prev) ++count;
+    inside_prev = inside;
+  }
+  return count;
 }
 
 }  // namespace
@@ -238,12 +340,13 @@ Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
   const std::vector<TrajectorySample> robot = resample(run.robot, dt);
   std::vector<std::vector<TrajectorySample>> people;
   for (const auto& tr : run.people) people.push_back(resample(tr, dt));
-  m.success = run.success;
   m.time_to_goal_s = run.time_s;
   motionMetrics(robot, dt, m);
   m.shortest_length_m = c.shortest_length_m;
-  m.path_ratio = c.shortest_length_m > 1e-9 ? m.path_length_m / c.shortest_length_m : 0.0;
+  if (c.shortest_length_m > 1e-9) m.path_ratio = m.path_length_m / c.shortest_length_m;
   m.collisions = countCollisions(c, run, robot, people, m);
+  m.reached = run.success;
+  m.success = m.reached && m.collisions == 0 && m.collisions_at_appearance == 0;
   // Closest-person distance, centre to centre.
   double min_d = std::numeric_limits<double>::infinity(), sum_d = 0.0;
   int nd = 0;
@@ -258,8 +361,14 @@ Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
       ++nd;
     }
   }
-  m.min_person_distance_m = min_d;
-  m.mean_person_distance_m = nd ? sum_d / nd : std::numeric_limits<double>::infinity();
+  if (nd) {
+    m.min_person_distance_m = min_d;
+    m.mean_person_distance_m = sum_d / nd;
+  }
+  zoneShares(c, robot, people, run.person_radii, m);
+  socialWork(robot, people, run.person_radii, m);
+  peopleEffect(run, dt, m);
+  m.group_intrusions = groupIntrusions(c, robot, people, run.person_radii);
   std::vector<double> lateral;
   for (std::size_t i = 0; i < people.size(); ++i) personEvents(c, robot, people[i], run.person_radii[i], m, lateral);
   if (!lateral.empty()) {
@@ -278,10 +387,13 @@ Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
     const Ibl& l = c.structure.ibls[static_cast<std::size_t>(x.ibl)];
     if (l.kind == IblKind::kWide) continue;
     ++m.narrow_crossings;
-    const double frac = x.s_m / l.length_m;
-    if ((c.rules.traffic == TrafficSide::kRight) ? frac >= 0.5 : frac <= 0.5) ++right;
+    // Strictly in the traffic-side half: a crossing on the centre line (within half a cell) is
+    // on neither side, so a centred path scores 0 whichever way it is driven.
+    const double off = x.s_m - 0.5 * l.length_m;  // > 0: nearer E_R, the robot's right
+    const double tol = 0.5 * c.map.resolution();
+    if ((c.rules.traffic == TrafficSide::kRight) ? off > tol : off < -tol) ++right;
   }
-  m.right_half_share = m.narrow_crossings ? static_cast<double>(right) / m.narrow_crossings : 1.0;
+  if (m.narrow_crossings) m.right_half_share = static_cast<double>(right) / m.narrow_crossings;
   double sig = 0.0;
   int ns = 0;
   for (const SimEvent& e : run.events) {
@@ -291,7 +403,7 @@ Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
     }
     if (e.type == "replan") ++m.replans;
   }
-  m.signalling_distance_m = ns ? sig / ns : 0.0;
+  if (ns) m.signalling_distance_m = sig / ns;
   if (!run.plan_ms.empty()) {
     double s = 0.0;
     for (double t : run.plan_ms) s += t;
@@ -306,39 +418,61 @@ Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
 }  // namespace manava::navigation
 
 namespace manava::navigation {
-std::vector<std::pair<std::string, double>> metricFields(const Metrics& m) {
-  return {{"success", m.success ? 1.0 : 0.0},
-          {"collisions", m.collisions},
-          {"time_to_goal_s", m.time_to_goal_s},
-          {"path_length_m", m.path_length_m},
-          {"shortest_length_m", m.shortest_length_m},
-          {"path_ratio", m.path_ratio},
-          {"min_person_distance_m", m.min_person_distance_m},
-          {"mean_person_distance_m", m.mean_person_distance_m},
-          {"intimate_time_s", m.intimate_time_s},
-          {"personal_time_s", m.personal_time_s},
-          {"social_time_s", m.social_time_s},
-          {"passes", m.passes},
-          {"correct_side_passes", m.correct_side_passes},
-          {"crossings", m.crossings},
-          {"min_lateral_pass_m", m.min_lateral_pass_m},
-          {"mean_lateral_pass_m", m.mean_lateral_pass_m},
-          {"narrow_crossings", m.narrow_crossings},
-          {"right_half_share", m.right_half_share},
-          {"signalling_distance_m", m.signalling_distance_m},
-          {"surprise_events", m.surprise_events},
-          {"mean_jerk_mps3", m.mean_jerk_mps3},
-          {"path_irregularity_rad_per_m", m.path_irregularity_rad_per_m},
-          {"plan_ms", m.plan_ms_mean},
-          {"plan_ms_p95", m.plan_ms_p95},
-          {"plan_ms_max", m.plan_ms_max},
-          {"replans", m.replans},
-          {"discomfort_physical", m.discomfort.weighted_physical},
-          {"discomfort_unexpected", m.discomfort.weighted_unexpected},
-          {"discomfort_unintuitive", m.discomfort.weighted_unintuitive},
-          {"weighted_discomfort", m.weighted_discomfort},
-          {"collisions_robot_caused", m.collisions_robot_caused},
-          {"collisions_person_caused", m.collisions_person_caused},
-          {"collisions_at_appearance", m.collisions_at_appearance}};
+namespace {
+MetricValue count(int v) { return {MetricValue::Kind::kCount, static_cast<double>(v)}; }
+MetricValue number(double v) { return {MetricValue::Kind::kNumber, v}; }
+MetricValue flag(bool v) { return {MetricValue::Kind::kBool, v ? 1.0 : 0.0}; }
+MetricValue maybe(const std::optional<double>& v) { return v ? number(*v) : MetricValue{}; }
+}  // namespace
+
+std::vector<std::pair<std::string, MetricValue>> metricFields(const Metrics& m) {
+  return {{"reached", flag(m.reached)},
+          {"success", flag(m.success)},
+          {"collisions", count(m.collisions)},
+          {"collisions_robot_caused", count(m.collisions_robot_caused)},
+          {"collisions_person_caused", count(m.collisions_person_caused)},
+          {"collisions_at_appearance", count(m.collisions_at_appearance)},
+          {"time_to_goal_s", number(m.time_to_goal_s)},
+          {"path_length_m", number(m.path_length_m)},
+          {"shortest_length_m", number(m.shortest_length_m)},
+          {"path_ratio", maybe(m.path_ratio)},
+          {"min_person_distance_m", maybe(m.min_person_distance_m)},
+          {"mean_person_distance_m", maybe(m.mean_person_distance_m)},
+          {"intimate_time_s", number(m.intimate_time_s)},
+          {"personal_time_s", number(m.personal_time_s)},
+          {"social_time_s", number(m.social_time_s)},
+          {"intimate_share", number(m.intimate_share)},
+          {"personal_share", number(m.personal_share)},
+          {"social_share", number(m.social_share)},
+          {"public_share", number(m.public_share)},
+          {"passes", count(m.passes)},
+          {"correct_side_passes", count(m.correct_side_passes)},
+          {"crossings", count(m.crossings)},
+          {"min_lateral_pass_m", maybe(m.min_lateral_pass_m)},
+          {"mean_lateral_pass_m", maybe(m.mean_lateral_pass_m)},
+          {"narrow_crossings", count(m.narrow_crossings)},
+          {"right_half_share", maybe(m.right_half_share)},
+          {"signalling_distance_m", maybe(m.signalling_distance_m)},
+          {"surprise_events", count(m.surprise_events)},
+          {"group_intrusions", count(m.group_intrusions)},
+          {"mean_jerk_mps3", number(m.mean_jerk_mps3)},
+          {"path_irregularity_rad_per_m", number(m.path_irregularity_rad_per_m)},
+          {"time_not_moving_s", number(m.time_not_moving_s)},
+          {"mean_speed_mps", number(m.mean_speed_mps)},
+          {"max_speed_mps", number(m.max_speed_mps)},
+          {"mean_accel_mps2", number(m.mean_accel_mps2)},
+          {"max_accel_mps2", number(m.max_accel_mps2)},
+          {"social_work", number(m.social_work)},
+          {"people_deviation_m", number(m.people_deviation_m)},
+          {"people_delay_s", number(m.people_delay_s)},
+          {"people_stopped_time_s", number(m.people_stopped_time_s)},
+          {"plan_ms", number(m.plan_ms_mean)},
+          {"plan_ms_p95", number(m.plan_ms_p95)},
+          {"plan_ms_max", number(m.plan_ms_max)},
+          {"replans", count(m.replans)},
+          {"discomfort_physical", number(m.discomfort.weighted_physical)},
+          {"discomfort_unexpected", number(m.discomfort.weighted_unexpected)},
+          {"discomfort_unintuitive", number(m.discomfort.weighted_unintuitive)},
+          {"weighted_discomfort", number(m.weighted_discomfort)}};
 }
 }  // namespace manava::navigation

@@ -6,7 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "manava/navigation/social_planner.h"
+#include "manava/navigation/global_planner.h"
+#include "manava/navigation/grid_search.h"
+#include "manava/navigation/rules.h"
 
 namespace manava::navigation::detail {
 

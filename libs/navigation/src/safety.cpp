@@ -1,12 +1,13 @@
 // The social robot's local planner (SafetyParams): sampled commands rolled out against the
 // people's linear prediction and the walls, scored by the discomfort they would cause (entries
 // into personal space, passes on the wrong side, small gaps), by progress towards a point ahead
-// on the path and by closeness to the tracking command; see controllers.h.
+// on the path and by closeness to the tracking command; see safety.h.
+#include "manava/navigation/safety.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "manava/navigation/controllers.h"
 #include "manava/navigation/metrics.h"
 
 namespace manava::navigation {
@@ -181,9 +182,8 @@ std::vector<Candidate> candidates(const SafetyParams& P, const RobotParams& rp, 
 
 }  // namespace
 
-RobotCommand NavigationController::safetyFilter(const WorldView& view, const RobotCommand& desired,
-                                                const Vec2& carrot_M) const {
-  const SafetyParams& P = params_.safety;
+RobotCommand SafetyFilter::filter(const WorldView& view, const RobotCommand& desired, const Vec2& carrot_M) const {
+  const SafetyParams& P = params_;
   RolloutContext x{P, rules_, view, nearPeople(view, rules_, P.activation_gap_m), 0.0, false, {}, {}, {}};
   if (x.near.empty()) return desired;
   x.clear0 = view.structure.clearance(view.known_map, view.robot.p_M);

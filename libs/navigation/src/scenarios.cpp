@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "manava/navigation/behaviours.h"
+#include "manava/navigation/reactive_people.h"
 
 namespace manava::navigation {
 
@@ -165,12 +166,20 @@ std::optional<Scenario> scriptedScenario(const std::string& name) {
 }
 
 double shortestLength(const Scenario& s, const RuleSet& rules, const Structure& structure) {
-  SocialPlanner planner(s.map, structure, rules);
+  // The reference is the true shortest path at the robot's radius (no wall margin).
+  ShortestPlanner planner(s.map, structure, rules.robot.radius_m, ShortestParams{.wall_margin_m = 0.0});
   PlanRequest req;
   req.start_M = s.start.p_M;
   req.goal_M = s.goal_M;
-  const PlanResult r = planner.planShortest(req);
-  return r.status == PlanStatus::kOk ? r.length_m : 0.0;
+  const PlanResult r = planner.plan(req, Deadline::never());
+  return r.ok() ? r.length_m : 0.0;
+}
+
+Scenario withReactivePeople(Scenario s) {
+  for (PersonSpec& p : s.people) {
+    if (p.kind == PersonSpec::Kind::kReplay) p.kind = PersonSpec::Kind::kYieldingReplay;
+  }
+  return s;
 }
 
 ScenarioRun runScenario(const Scenario& s, PlannerKind planner, const RuleSet& rules, std::uint64_t seed) {
@@ -190,6 +199,7 @@ ScenarioRun runScenario(const Scenario& s, PlannerKind planner, const RuleSet& r
         b = std::make_unique<ScriptedBehaviour>(p.waypoints_M, p.speed_mps, p.start_s);
         break;
       case PersonSpec::Kind::kReplay: b = std::make_unique<ReplayBehaviour>(p.track); break;
+      case PersonSpec::Kind::kYieldingReplay: b = std::make_unique<YieldingReplayBehaviour>(p.track); break;
       case PersonSpec::Kind::kSocialForce: {
         SocialForceParams sp;
         sp.desired_speed_mps = p.speed_mps;

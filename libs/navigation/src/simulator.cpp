@@ -89,6 +89,17 @@ void Simulation::integrate(const RobotCommand& cmd) {
 void Simulation::record() {
   log_.robot.push_back({t_, robot_.p_M, robot_.velocity(), robot_.theta_rad, true});
   for (std::size_t i = 0; i < people_.size(); ++i) {
+    const PersonBehaviour& b = *behaviours_[i];
+    if (!b.reacts() || !active_[i]) continue;
+    PersonEffect& e = log_.people_effect[i];
+    e.reacts = true;
+    e.mean_deviation_m += (people_[i].p_M - b.undisturbedAt(t_)).norm();  // a sum until result()
+    ++effect_samples_[i];
+    e.delay_s = b.delayAt(t_);
+    const double undisturbed_speed = (b.undisturbedAt(t_) - b.undisturbedAt(t_ - config_.dt_s)).norm() / config_.dt_s;
+    if (t_ > 0.0 && people_[i].v_M.norm() < 0.1 && undisturbed_speed > 0.1) e.stopped_s += config_.dt_s;
+  }
+  for (std::size_t i = 0; i < people_.size(); ++i) {
     log_.people[i].push_back(
         {t_, people_[i].p_M, people_[i].v_M, people_[i].heading(rules_.groups.moving_speed_mps), active_[i] != 0});
   }
@@ -100,6 +111,8 @@ void Simulation::begin(RobotController& controller) {
   done_ = false;
   log_ = SimResult{};
   log_.people.assign(people_.size(), {});
+  log_.people_effect.assign(people_.size(), {});
+  effect_samples_.assign(people_.size(), 0);
   for (const PersonState& p : people_) {
     log_.person_ids.push_back(p.id);
     log_.person_radii.push_back(p.radius_m);
@@ -134,7 +147,7 @@ bool Simulation::step(RobotController& controller) {
     success_ = true;
     done_ = true;
     log_.events.push_back({t_, "goal_reached", "", -1, "", 0.0});
-  } else if (t_ >= config_.max_time_s - 1e-9) {
+  } else if (t_ >= config_.max_time_s - 1e-9 || controller.gaveUp()) {
     done_ = true;
   }
   return !done_;
@@ -142,6 +155,9 @@ bool Simulation::step(RobotController& controller) {
 
 SimResult Simulation::result() const {
   SimResult r = log_;
+  for (std::size_t i = 0; i < r.people_effect.size(); ++i) {
+    if (effect_samples_[i] > 0) r.people_effect[i].mean_deviation_m /= effect_samples_[i];
+  }
   r.success = success_;
   r.time_s = t_;
   if (controller_) {

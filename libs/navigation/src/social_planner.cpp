@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <set>
 
 #include "manava/navigation/spline.h"
@@ -20,28 +22,22 @@ const char* toString(CrossingLabel l) {
   return "?";
 }
 
-const char* toString(PlanStatus s) {
-  switch (s) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kWait: return "wait";
-    case PlanStatus::kNoPath: return "no_path";
-    case PlanStatus::kTimeout: return "timeout";
-  }
-  return "?";
-}
-
 const char* toString(PlannerKind k) {
   switch (k) {
     case PlannerKind::kSocial: return "social";
     case PlannerKind::kShortest: return "shortest";
     case PlannerKind::kVoronoi: return "voronoi";
     case PlannerKind::kReactive: return "reactive";
+    case PlannerKind::kPredictive: return "predictive";
+    case PlannerKind::kDwa: return "dwa";
+    case PlannerKind::kSocialForce: return "social_force";
   }
   return "?";
 }
 
 std::optional<PlannerKind> plannerKindFromString(const std::string& s) {
-  for (PlannerKind k : {PlannerKind::kSocial, PlannerKind::kShortest, PlannerKind::kVoronoi, PlannerKind::kReactive}) {
+  for (PlannerKind k : {PlannerKind::kSocial, PlannerKind::kShortest, PlannerKind::kVoronoi, PlannerKind::kReactive,
+                        PlannerKind::kPredictive, PlannerKind::kDwa, PlannerKind::kSocialForce}) {
     if (s == toString(k)) return k;
   }
   return std::nullopt;
@@ -49,6 +45,7 @@ std::optional<PlannerKind> plannerKindFromString(const std::string& s) {
 
 /// Persistent state of the static loop of Algorithm .1 for one planning call.
 struct SocialPlanner::StaticState {
+  bool relax_c3 = false;  ///< C.3 off: no path keeps it (plan() retries so)
   bool first = true;
   std::map<int, CrossingLabel> labels;       ///< by IBL id, set once (Alg. .2 runs on the first iteration)
   std::map<int, Crossing> processed;         ///< fixed milestones from the static rules, by IBL id
@@ -76,7 +73,12 @@ void markShortIbls(const RuleSet& R, const OccupancyGrid& g, const Structure& s,
 }  // namespace
 
 SocialPlanner::SocialPlanner(const OccupancyGrid& grid, const Structure& structure, RuleSet rules)
-    : grid_(grid), structure_(structure), rules_(std::move(rules)), search_(grid, structure), field_(grid, structure) {
+    : grid_(grid),
+      structure_(structure),
+      rules_(std::move(rules)),
+      search_(grid, structure),
+      field_(grid, structure),
+      field_relaxed_(grid, structure) {
   const RuleSet r = rules_;
   field_.setStaticBlocked([r](const OccupancyGrid& g, const Structure& s, std::vector<std::uint8_t>& blocked) {
     markShortIbls(r, g, s, blocked);
@@ -89,9 +91,11 @@ bool SocialPlanner::staticPlan(const std::vector<Vec2>& fixed, StaticState& st, 
   const RuleSet& R = rules_;
   const double res = grid_.resolution();
   const double r = R.robot.radius_m;
+  const bool c3 = R.enabled.c3 && !st.relax_c3;
+  GoalCostField& field = st.relax_c3 ? field_relaxed_ : field_;
   if (st.c3_blocked.empty()) {
     st.c3_blocked.assign(grid_.size(), 0);
-    markShortIbls(R, grid_, structure_, st.c3_blocked);
+    if (c3) markShortIbls(R, grid_, structure_, st.c3_blocked);
   }
   for (int it = 0; it < R.max_static_iterations; ++it) {
     out.static_iterations = it + 1;
@@ -118,17 +122,23 @@ bool SocialPlanner::staticPlan(const std::vector<Vec2>& fixed, StaticState& st, 
         // C.3 set); between intermediate milestones: a local A*.
         const bool to_goal = i + 2 == ms.size() && !st.c3_extended;
         SearchResult sr =
-            to_goal ? field_.search({.start_M = ms[i], .goal_M = ms[i + 1], .inflation_m = r, .deadline = dl}, search_)
+            to_goal ? field.search({.start_M = ms[i], .goal_M = ms[i + 1], .inflation_m = r, .deadline = dl}, search_)
                     : search_.search({.start_M = ms[i],
                                       .goal_M = ms[i + 1],
                                       .inflation_m = r,
                                       .extra_blocked = &st.c3_blocked,
                                       .deadline = dl});
-        if (sr.status == SearchStatus::kTimeout) {
-          out.status = PlanStatus::kTimeout;
+        if (sr.status != SearchStatus::kFound) {
+          const bool ends = i == 0 && i + 2 == ms.size();  // the request's own start and goal
+          Outcome o = sr.status == SearchStatus::kTimeout || ends
+                          ? searchOutcome(sr, grid_, ms[i], ms[i + 1], r, "static")
+                          : Outcome{Status::kInfeasible,
+                                    {{"static", c3 ? "C3" : "robot_radius", {}, "no path to a milestone"}}};
+          if (o.status == Status::kInfeasible && c3) o.failures.front().constraint = "C3";
+          out.status = o.status;
+          out.failures = std::move(o.failures);
           return false;
         }
-        if (sr.status != SearchStatus::kFound) return false;
         seg = std::move(sr.path_M);
       }
       const std::vector<Vec2> dense = detail::densify(seg, res);
@@ -155,7 +165,7 @@ bool SocialPlanner::staticPlan(const std::vector<Vec2>& fixed, StaticState& st, 
         continue;
       }
       const Ibl& ibl = structure_.ibls[static_cast<std::size_t>(c.ibl)];
-      if (R.enabled.c3 && ibl.length_m < R.d3()) {  // C.3: not traversable, block it and re-plan
+      if (c3 && ibl.length_m < R.d3()) {  // C.3: not traversable, block it and re-plan
         detail::markIbl(grid_, ibl, st.c3_blocked);
         st.c3_extended = true;  // not in the field's set (cannot happen at a fixed revision): plain A* from now
         out.events.push_back({"c3_blocked", "C3", -1, "", ibl.length_m});
@@ -172,7 +182,9 @@ bool SocialPlanner::staticPlan(const std::vector<Vec2>& fixed, StaticState& st, 
     out.crossings = cbp;
     if (!moved && !blocked_new) return true;
     if (dl.expired()) {
-      out.status = PlanStatus::kTimeout;
+      out.status = Status::kTimeout;
+      out.failures.push_back(
+          {"static", "deadline", {{"iterations", it + 1}}, "the deadline passed in the static loop"});
       return false;
     }
   }
@@ -212,69 +224,66 @@ std::vector<Vec2> SocialPlanner::smooth(const std::vector<Vec2>& milestones, con
   return detail::densify(ms, 0.05);
 }
 
-PlanResult SocialPlanner::planShortest(const PlanRequest& req, const std::vector<std::uint8_t>* extra) {
-  Stopwatch sw;
-  PlanResult out;
-  SearchResult sr = search_.search({.start_M = req.start_M,
-                                    .goal_M = req.goal_M,
-                                    .inflation_m = rules_.robot.radius_m,
-                                    .extra_blocked = extra,
-                                    .deadline = req.deadline});
-  if (sr.status == SearchStatus::kFound) {
-    out.status = PlanStatus::kOk;
-    out.milestones_M = search_.shortcut(sr.path_M, rules_.robot.radius_m, extra);
-    out.path_M = detail::densify(out.milestones_M, 0.05);
-    out.length_m = polylineLength(out.path_M);
-  } else {
-    out.status = sr.status == SearchStatus::kTimeout ? PlanStatus::kTimeout : PlanStatus::kNoPath;
+PlanResult SocialPlanner::plan(const PlanRequest& req, const Deadline& deadline) {
+  last_relaxed_ = false;
+  PlanResult out = planWith(req, deadline, false);
+  const bool c3_stopped = out.status == Status::kInfeasible && !out.failures.empty() &&
+                          out.failures.front().constraint == "C3" && rules_.enabled.c3;
+  if (!c3_stopped) return out;
+  // No path keeps C.3: plan with it relaxed and say so (which passages, how narrow).
+  PlanResult relaxed = planWith(req, deadline, true);
+  relaxed.plan_ms += out.plan_ms;
+  if (!relaxed.ok()) return relaxed;  // not C.3's doing after all: the relaxed failure says why
+  last_relaxed_ = true;
+  int narrow = 0;
+  double narrowest = std::numeric_limits<double>::infinity();
+  for (const Crossing& c : relaxed.crossings) {
+    const double len = structure_.ibls[static_cast<std::size_t>(c.ibl)].length_m;
+    if (len < rules_.d3()) {
+      ++narrow;
+      narrowest = std::min(narrowest, len);
+    }
   }
-  out.plan_ms = sw.elapsedMs();
-  return out;
+  char msg[200];
+  std::snprintf(msg, sizeof msg,
+                "no path keeps C.3 (passages at least d3 = %.2f m wide); planned with C.3 relaxed: the path crosses "
+                "%d narrower passage(s), the narrowest %.2f m",
+                rules_.d3(), narrow, std::isfinite(narrowest) ? narrowest : 0.0);
+  if (relaxed.status == Status::kExact) relaxed.status = Status::kApproximate;
+  relaxed.relaxed_rules.push_back("C3");
+  relaxed.failures.insert(relaxed.failures.begin(), FailureRecord{"static", "C3", {{"narrow_passages", narrow}}, msg});
+  relaxed.events.insert(relaxed.events.begin(),
+                        PlanEvent{"c3_relaxed", "C3", -1, "", std::isfinite(narrowest) ? narrowest : 0.0});
+  return relaxed;
 }
 
-PlanResult SocialPlanner::planVoronoi(const PlanRequest& req) {
+PlanResult SocialPlanner::planWith(const PlanRequest& req, const Deadline& deadline, bool relax_c3) {
   Stopwatch sw;
   PlanResult out;
-  SearchResult sr = search_.search({.start_M = req.start_M,
-                                    .goal_M = req.goal_M,
-                                    .inflation_m = rules_.robot.radius_m,
-                                    .off_voronoi_penalty = 20.0,
-                                    .deadline = req.deadline});
-  if (sr.status == SearchStatus::kFound) {
-    out.status = PlanStatus::kOk;
-    out.milestones_M = sr.path_M;
-    out.path_M = detail::densify(detail::chaikin(sr.path_M, 2), 0.05);  // grid staircase rounded, still on the skeleton
-    out.length_m = polylineLength(out.path_M);
-  } else {
-    out.status = sr.status == SearchStatus::kTimeout ? PlanStatus::kTimeout : PlanStatus::kNoPath;
-  }
-  out.plan_ms = sw.elapsedMs();
-  return out;
-}
-
-PlanResult SocialPlanner::plan(const PlanRequest& req) {
-  Stopwatch sw;
-  PlanResult out;
-  if (req.deadline.expired()) {
-    out.status = PlanStatus::kTimeout;
+  if (deadline.expired()) {
+    out.status = Status::kTimeout;
+    out.failures.push_back({"start", "deadline", {}, "the deadline had passed before planning started"});
     out.plan_ms = sw.elapsedMs();
     return out;
   }
   StaticState st;
+  st.relax_c3 = relax_c3;
   std::vector<std::pair<double, Vec2>> fm_d;  // dynamic milestones with their predicted times
   std::vector<Vec2> best;
   for (int d = 0; d <= rules_.max_dynamic_iterations; ++d) {
     std::vector<Vec2> fixed{req.start_M};
     for (const auto& [t, p] : fm_d) fixed.push_back(p);
     fixed.push_back(req.goal_M);
-    out.status = PlanStatus::kOk;
-    if (!staticPlan(fixed, st, out, req.deadline)) {
-      if (out.status == PlanStatus::kTimeout || fm_d.empty()) {
-        if (out.status != PlanStatus::kTimeout) out.status = PlanStatus::kNoPath;
+    out.status = Status::kExact;
+    if (!staticPlan(fixed, st, out, deadline)) {
+      if (best.empty()) break;  // no path at all: the failure says why
+      if (out.status == Status::kTimeout) {
+        out.status = Status::kApproximate;  // the last complete plan, cut short by the deadline
         break;
       }
       fm_d.pop_back();  // the newest avoidance milestone is unreachable: keep the previous plan
-      out.status = best.empty() ? PlanStatus::kNoPath : PlanStatus::kOk;
+      out.status = Status::kExact;
+      out.failures.clear();
       break;
     }
     // Step 20–21: milestones = fixed ∪ crossing points, plus the corners of SP between them.
@@ -288,7 +297,7 @@ PlanResult SocialPlanner::plan(const PlanRequest& req) {
     if (c.kind == Conflict::Kind::kNone) break;
     const std::vector<Vec2> added = avoidanceMilestones(c, out.path_M, req.people, out);
     if (added.empty()) {
-      out.status = PlanStatus::kWait;
+      out.wait = true;
       break;
     }
     // Fixed point of Algorithm .3: milestones that repeat earlier ones (within the smoothing's
@@ -303,13 +312,17 @@ PlanResult SocialPlanner::plan(const PlanRequest& req) {
     const double v = rules_.robot.nominal_speed_mps;
     for (const Vec2& p : fresh) fm_d.emplace_back(detail::arcParam(out.path_M, p) / v, p);
     std::stable_sort(fm_d.begin(), fm_d.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    if (req.deadline.expired()) {
-      out.status = PlanStatus::kTimeout;
+    if (deadline.expired()) {
+      out.status = Status::kApproximate;
+      out.failures.push_back({"dynamic",
+                              "deadline",
+                              {{"iterations", d + 1}},
+                              "the deadline passed while avoiding people: the last complete plan is kept"});
       break;
     }
   }
   for (const auto& [t, p] : fm_d) out.dynamic_milestones_M.push_back(p);
-  if (out.status == PlanStatus::kNoPath && !best.empty()) out.status = PlanStatus::kOk;
+  if (!out.ok()) out.path_M.clear();
   out.length_m = polylineLength(out.path_M);
   out.plan_ms = sw.elapsedMs();
   return out;

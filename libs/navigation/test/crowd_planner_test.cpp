@@ -89,7 +89,7 @@ TEST(CrowdPlanner, EmptyWorldGoesStraightAtTopSpeed) {
   const CrowdPlan plan = planner.plan(start, 0.0, 0.0, {}, toward(goal), Deadline::never());
   const CrowdPlannerParams& P = planner.params();
   expectWellFormed(plan, start, P, R);
-  EXPECT_TRUE(plan.ok);
+  EXPECT_EQ(plan.status, Status::kExact);
   // Time is the only cost here, so the first step is the top speed straight at the goal.
   const Vec2 v = plan.firstVelocity();
   EXPECT_NEAR(v.x(), R.robot.max_speed_mps, 1e-9);
@@ -123,7 +123,7 @@ void expectHeadOnPass(const RuleSet& R, const CrowdPlannerParams& P, double dir,
   const PersonState h = walker(1, {10, 5}, {1.2 * dir, 0});
   const CrowdPlan plan = planner.plan(start, dir > 0 ? kPi : 0.0, 1.0, {h}, toward(goal), Deadline::never());
   expectWellFormed(plan, start, P, R);
-  EXPECT_TRUE(plan.ok);
+  EXPECT_EQ(plan.status, Status::kExact);
   expectNoContact(plan, h, P, R);
   EXPECT_GT(want_y * (passingY(plan, h, P.step_s) - 5.0), 0.0) << "passed on the wrong side";
 }
@@ -175,7 +175,7 @@ TEST(CrowdPlanner, CrossingWalkerIsAvoidedByWaitingOrDeviating) {
   }
   const CrowdPlan plan = planner.plan(start, 0.0, 1.0, {h}, toward({15, 5}), Deadline::never());
   expectWellFormed(plan, start, planner.params(), R);
-  EXPECT_TRUE(plan.ok);
+  EXPECT_EQ(plan.status, Status::kExact);
   expectNoContact(plan, h, planner.params(), R);
   // It still makes progress once the walker is gone.
   EXPECT_GT(plan.p_M.back().x(), start.x() + 1.0);
@@ -192,7 +192,7 @@ TEST(CrowdPlanner, WallBlockIsGoneAroundWithClearance) {
   const CrowdPlan plan = planner.plan(start, 0.0, 1.0, {}, toward(goal), Deadline::never());
   const CrowdPlannerParams& P = planner.params();
   expectWellFormed(plan, start, P, R);
-  EXPECT_TRUE(plan.ok);
+  EXPECT_EQ(plan.status, Status::kExact);
   for (std::size_t k = 0; k < plan.p_M.size(); ++k) {
     EXPECT_GE(w.structure.clearance(w.grid, plan.p_M[k]), R.robot.radius_m) << "plan point " << k;
   }
@@ -248,7 +248,9 @@ TEST(CrowdPlanner, TinyExpansionBudgetStillGivesAValidPlan) {
   const CrowdPlan plan = planner.plan(start, 0.0, 1.0, {}, toward({15, 5}), Deadline::never());
   expectWellFormed(plan, start, P, R);
   // The best partial path found still heads at the goal.
-  EXPECT_TRUE(plan.ok);
+  EXPECT_EQ(plan.status, Status::kApproximate) << "a plan stopped by its budget is approximate, not exact";
+  ASSERT_FALSE(plan.failures.empty());
+  EXPECT_EQ(plan.failures.front().constraint, "max_expansions");
   ASSERT_GE(plan.p_M.size(), 2u);
   EXPECT_GT(plan.firstVelocity().x(), 0.0);
 }
@@ -275,7 +277,7 @@ TEST(CrowdPlanner, StandingPersonsPersonalSpaceIsLeftFree) {
   h.facing_rad = kPi;  // facing the robot: their 1.2 m front region lies across the straight line
   const CrowdPlan plan = planner.plan(start, 0.0, 1.0, {h}, toward(goal), Deadline::never());
   expectWellFormed(plan, start, planner.params(), R);
-  EXPECT_TRUE(plan.ok);
+  EXPECT_EQ(plan.status, Status::kExact);
   for (std::size_t k = 0; k < plan.p_M.size(); ++k) {
     EXPECT_FALSE(R.proximity.personal.contains(h.toLocal(plan.p_M[k]))) << "plan point " << k;
   }

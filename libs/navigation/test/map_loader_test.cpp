@@ -1,6 +1,7 @@
 // ROS map loader: good maps round-trip; bad input names the file, the line and the key.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -95,6 +96,27 @@ TEST_F(MapLoader, MissingOrBrokenImageNamesTheImage) {
   write("map.pgm", "JPEG");
   const std::string magic = errorOf(kGood);
   EXPECT_NE(magic.find("P2 or P5"), std::string::npos) << magic;
+}
+
+// A PGM header is checked against the file's size before the raster is allocated: a header of
+// 2147483647 x 2147483647 or 50000 x 50000 over 1 KB of data is an InputError at once (it was a
+// bad_alloc, or 13 s and 2.4 GB before the right error).
+TEST_F(MapLoader, PgmHeaderLargerThanTheFileFailsBeforeAllocating) {
+  const std::string kb(1024, '\x7f');
+  const auto started = std::chrono::steady_clock::now();
+  write("map.pgm", "P5\n2147483647 2147483647\n255\n" + kb);
+  const std::string huge = errorOf(kGood);
+  EXPECT_NE(huge.find("map.pgm"), std::string::npos) << huge;
+  EXPECT_NE(huge.find("below 10^9"), std::string::npos) << huge;
+  write("map.pgm", "P5\n50000 50000\n255\n" + kb);
+  const std::string big = errorOf(kGood);
+  EXPECT_NE(big.find("2500000000 bytes of pixel data"), std::string::npos) << big;
+  EXPECT_NE(big.find("got 1024 bytes"), std::string::npos) << big;
+  write("map.pgm", "P2\n50000 50000\n255\n0 0 0 0\n");
+  const std::string ascii = errorOf(kGood);
+  EXPECT_NE(ascii.find("50000x50000 pixels"), std::string::npos) << ascii;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_LT(seconds, 1.0) << "the header must be rejected before the raster is allocated or read";
 }
 
 TEST_F(MapLoader, WriteThenReadRoundTrips) {

@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "manava/navigation/behaviours.h"
+
 namespace manava::navigation {
 namespace {
 
@@ -52,7 +54,7 @@ TEST(Metrics, ZoneTimesOfAStraightPassInFrontOfAStandingPerson) {
   EXPECT_NEAR(m.personal_time_s, 0.7, 1e-9);
   EXPECT_NEAR(m.social_time_s, 2.2, 1e-9);
   EXPECT_EQ(m.intimate_time_s, 0.0);
-  EXPECT_NEAR(m.min_person_distance_m, 1.0, 1e-9);
+  EXPECT_NEAR(m.min_person_distance_m.value(), 1.0, 1e-9);
   EXPECT_EQ(m.collisions, 0);
   // One entry into personal space, in front (16.7° off the heading), open space: W4 = 3.
   EXPECT_EQ(m.discomfort.physical, 1);
@@ -83,7 +85,7 @@ TEST(Metrics, HeadOnPassOnThePersonsLeftIsCorrect) {
   const Metrics m = f.compute(runWith(line({2, 4}, {1, 0}, 12, 0), line({18, 5}, {-1, 0}, 12, kPi)));
   EXPECT_EQ(m.passes, 1);
   EXPECT_EQ(m.correct_side_passes, 1);
-  EXPECT_NEAR(m.min_lateral_pass_m, 1.0, 1e-9);
+  EXPECT_NEAR(m.min_lateral_pass_m.value(), 1.0, 1e-9);
   EXPECT_EQ(m.personal_time_s, 0.0);
   EXPECT_DOUBLE_EQ(m.weighted_discomfort, 0.0);
 }
@@ -158,7 +160,7 @@ TEST(Metrics, CrossingAFlowIsNeitherAPassNorAWrongSideEvent) {
   EXPECT_EQ(m.correct_side_passes, 0);
   EXPECT_EQ(m.discomfort.unintuitive, 0);
   EXPECT_DOUBLE_EQ(m.discomfort.weighted_unintuitive, 0.0);
-  EXPECT_EQ(m.min_lateral_pass_m, 0.0);  // crossings do not enter the lateral pass offsets
+  EXPECT_FALSE(m.min_lateral_pass_m.has_value());  // crossings are no passes: nothing to measure (null)
   // With a 90° pass threshold the same run is a (wrong-side) head-on pass again.
   const Metrics wide = computeMetrics(
       r, MetricsContext{f.map, f.structure, f.rules, 20.0, 0.1, EncounterParams{.pass_within_deg = 90.0}});
@@ -250,11 +252,132 @@ TEST(Metrics, PathRatioAndPlanTimes) {
   r.plan_ms = {1.0, 2.0, 3.0, 4.0, 10.0};
   const Metrics m = f.compute(r);
   EXPECT_NEAR(m.path_length_m, 10.0, 1e-9);
-  EXPECT_NEAR(m.path_ratio, 0.5, 1e-9);  // shortest given as 20 m
+  EXPECT_NEAR(m.path_ratio.value(), 0.5, 1e-9);  // shortest given as 20 m
   EXPECT_DOUBLE_EQ(m.plan_ms_mean, 4.0);
   EXPECT_DOUBLE_EQ(m.plan_ms_max, 10.0);
   EXPECT_NEAR(m.plan_ms_p95, 4.0 + 0.8 * 6.0, 1e-12);  // linear interpolation between 4 and 10
   EXPECT_NEAR(m.mean_jerk_mps3, 0.0, 1e-6);
+}
+
+// SocNavBench counts a run that collided as failed: `success` needs the goal and no contact of
+// any kind (appearance contacts included); `reached` keeps the goal alone.
+TEST(Metrics, SuccessNeedsTheGoalAndNoContactReachedOnlyTheGoal) {
+  Fixture f;
+  // The robot drives through a standing person at (10, 1): a robot-caused contact.
+  SimResult hit = runWith(line({1, 1}, {1, 0}, 18, 0), line({10, 1}, {0, 0}, 18, 0));
+  const Metrics m = f.compute(hit);
+  EXPECT_TRUE(m.reached);
+  EXPECT_GE(m.collisions, 1);
+  EXPECT_FALSE(m.success);
+  // The same run 2 m beside the person: no contact, a success.
+  const Metrics clear = f.compute(runWith(line({1, 3}, {1, 0}, 18, 0), line({10, 1}, {0, 0}, 18, 0)));
+  EXPECT_TRUE(clear.reached);
+  EXPECT_EQ(clear.collisions, 0);
+  EXPECT_TRUE(clear.success);
+  // Not reached: no success either way.
+  SimResult late = runWith(line({1, 3}, {1, 0}, 18, 0), line({10, 1}, {0, 0}, 18, 0));
+  late.success = false;
+  EXPECT_FALSE(f.compute(late).success);
+  EXPECT_FALSE(f.compute(late).reached);
+}
+
+// A contact that began at a person's appearance is shown (collisions_at_appearance) and fails
+// success, though it is not in `collisions`.
+TEST(Metrics, AppearanceContactsAreShownAndFailSuccess) {
+  Fixture f;
+  std::vector<TrajectorySample> person = line({5.0, 1.0}, {0, 0}, 10, 0);
+  for (std::size_t k = 0; k < person.size(); ++k) person[k].active = k >= 40;  // appears at t = 4 s, on the robot
+  const Metrics m = f.compute(runWith(line({1, 1}, {1, 0}, 10, 0), person));
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_EQ(m.collisions_at_appearance, 1);
+  EXPECT_FALSE(m.success);
+  bool listed = false;
+  for (const auto& [name, v] : metricFields(m)) {
+    if (name == "collisions_at_appearance") listed = v.kind == MetricValue::Kind::kCount && v.value == 1.0;
+  }
+  EXPECT_TRUE(listed);
+}
+
+// Nothing happened, nothing measured: no people, no passes, no narrow crossing, no side
+// decision give nulls, not 0 (or 1.0 for the right-half share, or infinity).
+TEST(Metrics, NothingHappenedIsNullNotZero) {
+  Fixture f;
+  SimResult r = runWith(line({1, 5}, {1, 0}, 10, 0), {});
+  r.person_ids.clear();
+  r.person_radii.clear();
+  r.people.clear();
+  const Metrics m = f.compute(r);
+  EXPECT_FALSE(m.min_person_distance_m.has_value());
+  EXPECT_FALSE(m.mean_person_distance_m.has_value());
+  EXPECT_FALSE(m.min_lateral_pass_m.has_value());
+  EXPECT_FALSE(m.mean_lateral_pass_m.has_value());
+  EXPECT_FALSE(m.right_half_share.has_value());
+  EXPECT_FALSE(m.signalling_distance_m.has_value());
+  EXPECT_EQ(m.narrow_crossings, 0);
+  for (const auto& [name, v] : metricFields(m)) {
+    if (name == "right_half_share" || name == "min_lateral_pass_m" || name == "signalling_distance_m" ||
+        name == "min_person_distance_m")
+      EXPECT_EQ(v.kind, MetricValue::Kind::kNull) << name;
+  }
+  EXPECT_DOUBLE_EQ(m.public_share, 1.0);  // nobody near: all the time in public space
+}
+
+/// A corridor 2.0 m wide along x (walls y < 1 and y > 3), inside the 20 m x 10 m box.
+OccupancyGrid corridor() {
+  OccupancyGrid g = walledArea(20.0, 10.0);
+  g.fillRect({4.0, 0.0}, {16.0, 0.99}, CellState::kOccupied);  // free y in [1.0, 3.0): centre line y = 2
+  g.fillRect({4.0, 3.0}, {16.0, 10.0}, CellState::kOccupied);
+  return g;
+}
+
+// The right-half share counts crossings strictly right of a narrow passage's centre line: a
+// path on the centre line scores 0 in both directions (it scored 1.00 one way, 0.45 the other);
+// a path 0.4 m right of it scores 1 both ways, 0.4 m left 0.
+TEST(Metrics, RightHalfShareIsStrictlyRightOfTheCentreLine) {
+  const OccupancyGrid g = corridor();
+  const Structure st = buildStructure(g);
+  const RuleSet rules;
+  auto share = [&](double y, double dir) {
+    const Vec2 a = dir > 0 ? Vec2(2.0, y) : Vec2(18.0, y);
+    SimResult r = runWith(line(a, {dir, 0}, 16, dir > 0 ? 0 : kPi), {});
+    r.person_ids.clear();
+    r.person_radii.clear();
+    r.people.clear();
+    const Metrics m = computeMetrics(r, MetricsContext{g, st, rules, 16.0, 0.1});
+    EXPECT_GT(m.narrow_crossings, 3) << y << " " << dir;
+    return m.right_half_share.value_or(-1.0);
+  };
+  // Travelling +x the right-hand half is the lower one (y < 2), travelling -x the upper one.
+  EXPECT_DOUBLE_EQ(share(2.0, +1), 0.0);
+  EXPECT_DOUBLE_EQ(share(2.0, -1), 0.0);
+  EXPECT_DOUBLE_EQ(share(1.6, +1), 1.0);
+  EXPECT_DOUBLE_EQ(share(2.4, -1), 1.0);
+  EXPECT_DOUBLE_EQ(share(2.4, +1), 0.0);
+}
+
+// Time not moving, speed and acceleration statistics, zone shares, social work — each against a
+// hand computation.
+TEST(Metrics, MotionStatisticsZoneSharesAndSocialWork) {
+  Fixture f;
+  // 5 s at 1 m/s along y = 1, then 3 s standing (the samples repeat the last position).
+  std::vector<TrajectorySample> robot = line({1, 1}, {1, 0}, 5, 0);
+  for (int k = 1; k <= 30; ++k) robot.push_back({5.0 + 0.1 * k, {6, 1}, {0, 0}, 0.0, true});
+  const SimResult r = runWith(robot, line({15, 9}, {0, 0}, 8, 0));  // a person far away
+  const Metrics m = f.compute(r);
+  EXPECT_NEAR(m.time_not_moving_s, 3.0, 1e-6);
+  EXPECT_NEAR(m.max_speed_mps, 1.0, 1e-6);
+  EXPECT_NEAR(m.mean_speed_mps, 5.0 / 8.0, 1e-6);  // 5 m in 8 s
+  EXPECT_NEAR(m.max_accel_mps2, 10.0, 1e-6);       // 1 m/s lost in one 0.1 s step
+  EXPECT_DOUBLE_EQ(m.public_share, 1.0);
+  EXPECT_NEAR(m.social_work, 0.0, 1e-12);  // 9+ m away: beyond the 5 m range of the force
+  // Standing 1 m in front of a person for 2 s: 2 s of the robot term A exp((r_p + r_r - d) / B).
+  const SimResult near =
+      runWith(line({10, 6}, {0, 0}, 2, 0), line({10, 5}, {0, 0}, 2, kPi / 2));  // the person faces +y
+  const Metrics n = f.compute(near);
+  const SocialForceParams sf;
+  const double per_s = sf.robot_strength * std::exp((0.25 + 0.3 - 1.0) / sf.robot_range_m);
+  EXPECT_NEAR(n.social_work, 21 * 0.1 * per_s, 1e-9);  // 21 samples of 0.1 s
+  EXPECT_DOUBLE_EQ(n.personal_share, 1.0);             // 1 m in front: personal (front 1.2 m), not intimate
 }
 
 }  // namespace

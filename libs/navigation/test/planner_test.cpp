@@ -84,19 +84,30 @@ TEST(CostField, ObstacleOffThePathKeepsTheFieldOnThePathRebuildsIt) {
   }
 }
 
-TEST(Planner, StartOrGoalBlockedOrOutsideIsNoPathNotAThrow) {
+TEST(Planner, StartOrGoalBlockedOrOutsideSaysWhichEndAndWhy) {
   const OccupancyGrid g = roomWithGap();
   const Structure s = buildStructure(g);
   SocialPlanner p(g, s, RuleSet{});
+  ShortestPlanner shortest(g, s, RuleSet{}.robot.radius_m);
+  VoronoiPlanner voronoi(g, s, RuleSet{}.robot.radius_m);
   const Vec2 free_a(1.0, 1.0), free_b(9.0, 1.0);
   const Vec2 in_wall(5.0, 2.0), outside(-3.0, 2.0);
-  for (const auto& [a, b] : {std::pair{in_wall, free_b}, std::pair{free_a, in_wall}, std::pair{outside, free_b},
-                             std::pair{free_a, outside}}) {
-    const PlanResult social = p.plan({.start_M = a, .goal_M = b});
-    EXPECT_EQ(social.status, PlanStatus::kNoPath) << a.transpose() << " -> " << b.transpose();
-    EXPECT_TRUE(social.path_M.empty());
-    EXPECT_EQ(p.planShortest({.start_M = a, .goal_M = b}).status, PlanStatus::kNoPath);
-    EXPECT_EQ(p.planVoronoi({.start_M = a, .goal_M = b}).status, PlanStatus::kNoPath);
+  struct Case {
+    Vec2 a, b;
+    Status want;
+    const char* why;
+  };
+  for (const Case& c : {Case{in_wall, free_b, Status::kInvalidStart, "occupied"},
+                        Case{free_a, in_wall, Status::kInvalidGoal, "occupied"},
+                        Case{outside, free_b, Status::kInvalidStart, "off the map"},
+                        Case{free_a, outside, Status::kInvalidGoal, "off the map"}}) {
+    for (GlobalPlanner* planner : std::initializer_list<GlobalPlanner*>{&p, &shortest, &voronoi}) {
+      const PlanResult r = planner->plan({.start_M = c.a, .goal_M = c.b}, Deadline::never());
+      EXPECT_EQ(r.status, c.want) << planner->name() << " " << c.a.transpose() << " -> " << c.b.transpose();
+      EXPECT_TRUE(r.path_M.empty());
+      ASSERT_FALSE(r.failures.empty()) << planner->name();
+      EXPECT_NE(r.failures.front().message.find(c.why), std::string::npos) << r.failures.front().message;
+    }
   }
   GridSearch search(g, s);
   EXPECT_EQ(search.search({.start_M = in_wall, .goal_M = free_b}).status, SearchStatus::kStartBlocked);
@@ -104,13 +115,76 @@ TEST(Planner, StartOrGoalBlockedOrOutsideIsNoPathNotAThrow) {
   EXPECT_EQ(search.search({.start_M = outside, .goal_M = free_b}).status, SearchStatus::kStartBlocked);
 }
 
-TEST(Planner, UnreachableGoalIsNoPath) {
+TEST(Planner, GoalInAnotherRegionIsInvalidGoal) {
   OccupancyGrid g = roomWithGap();
   g.fillRect({4.9, 4.4}, {5.1, 6}, CellState::kOccupied);  // close the gap
   const Structure s = buildStructure(g);
   SocialPlanner p(g, s, RuleSet{});
-  EXPECT_EQ(p.plan({.start_M = {1, 1}, .goal_M = {9, 1}}).status, PlanStatus::kNoPath);
-  EXPECT_EQ(p.planShortest({.start_M = {1, 1}, .goal_M = {9, 1}}).status, PlanStatus::kNoPath);
+  ShortestPlanner shortest(g, s, RuleSet{}.robot.radius_m);
+  for (GlobalPlanner* planner : std::initializer_list<GlobalPlanner*>{&p, &shortest}) {
+    const PlanResult r = planner->plan({.start_M = {1, 1}, .goal_M = {9, 1}}, Deadline::never());
+    EXPECT_EQ(r.status, Status::kInvalidGoal) << planner->name();
+    ASSERT_FALSE(r.failures.empty());
+    EXPECT_NE(r.failures.front().message.find("another connected free region"), std::string::npos)
+        << r.failures.front().message;
+  }
+  // A gap narrower than the robot (0.4 m < 2 x 0.3 m): same region, but infeasible for the body.
+  OccupancyGrid narrow = roomWithGap();
+  narrow.fillRect({4.9, 4.8}, {5.1, 6}, CellState::kOccupied);
+  const Structure sn = buildStructure(narrow);
+  ShortestPlanner tight(narrow, sn, RuleSet{}.robot.radius_m);
+  const PlanResult r = tight.plan({.start_M = {1, 1}, .goal_M = {9, 1}}, Deadline::never());
+  EXPECT_EQ(r.status, Status::kInfeasible);
+  ASSERT_FALSE(r.failures.empty());
+  EXPECT_EQ(r.failures.front().constraint, "robot_radius");
+}
+
+/// The room with the wall at x = 5 and one gap of `gap_m` at the top (from y = 4.4).
+OccupancyGrid roomWithGapOf(double gap_m) {
+  OccupancyGrid g = roomWithGap();
+  g.fillRect({4.9, 4.4 + gap_m}, {5.1, 6}, CellState::kOccupied);
+  return g;
+}
+
+// Rule C.3 (no passage narrower than d3 = 0.8 m) used to make a plan fail outright when every
+// way to the goal crosses such a passage (9 of 17 far-apart pairs on the real maps). Now the plan
+// is made with C.3 relaxed and says so; where a wide enough way exists C.3 is kept.
+TEST(Planner, C3IsRelaxedAndReportedOnlyWhenNoPathKeepsIt) {
+  const RuleSet rules;
+  ASSERT_GT(rules.d3(), 0.7);
+  ASSERT_LT(2.0 * rules.robot.radius_m, 0.7);
+  const OccupancyGrid g = roomWithGapOf(0.7);  // the robot fits, C.3 forbids it
+  const Structure s = buildStructure(g);
+  SocialPlanner p(g, s, rules);
+  const PlanResult r = p.plan({.start_M = {1, 1}, .goal_M = {9, 1}}, Deadline::never());
+  ASSERT_EQ(r.status, Status::kApproximate);
+  ASSERT_EQ(r.relaxed_rules, std::vector<std::string>{"C3"});
+  ASSERT_FALSE(r.failures.empty());
+  EXPECT_EQ(r.failures.front().constraint, "C3");
+  EXPECT_NE(r.failures.front().message.find("relaxed"), std::string::npos) << r.failures.front().message;
+  ASSERT_GE(r.path_M.size(), 2u);
+  EXPECT_LT((r.path_M.back() - Vec2(9, 1)).norm(), 0.1);
+  // The path goes through the gap (the only way), checked on the grid, not by the planner.
+  bool through_gap = false;
+  for (const Vec2& q : r.path_M) through_gap = through_gap || (std::abs(q.x() - 5.0) < 0.1 && q.y() > 4.4);
+  EXPECT_TRUE(through_gap);
+  bool event = false;
+  for (const PlanEvent& e : r.events) event = event || e.type == "c3_relaxed";
+  EXPECT_TRUE(event);
+  // With C.3 switched off in the rules the same path is exact (nothing relaxed).
+  RuleSet off = rules;
+  off.enabled.c3 = false;
+  SocialPlanner q(g, s, off);
+  const PlanResult plain = q.plan({.start_M = {1, 1}, .goal_M = {9, 1}}, Deadline::never());
+  EXPECT_EQ(plain.status, Status::kExact);
+  EXPECT_TRUE(plain.relaxed_rules.empty());
+  // A 1.2 m gap keeps C.3: exact, nothing relaxed.
+  const OccupancyGrid wide = roomWithGap();
+  const Structure sw = buildStructure(wide);
+  SocialPlanner w(wide, sw, rules);
+  const PlanResult ok = w.plan({.start_M = {1, 1}, .goal_M = {9, 1}}, Deadline::never());
+  EXPECT_EQ(ok.status, Status::kExact);
+  EXPECT_TRUE(ok.relaxed_rules.empty());
 }
 
 TEST(Planner, ExpiredDeadlineIsTimeout) {
@@ -118,8 +192,8 @@ TEST(Planner, ExpiredDeadlineIsTimeout) {
   const Structure s = buildStructure(g);
   SocialPlanner p(g, s, RuleSet{});
   const Deadline past = Deadline::in(-1.0);
-  const PlanResult r = p.plan({.start_M = {1, 1}, .goal_M = {9, 1}, .deadline = past});
-  EXPECT_EQ(r.status, PlanStatus::kTimeout);
+  const PlanResult r = p.plan({.start_M = {1, 1}, .goal_M = {9, 1}}, past);
+  EXPECT_EQ(r.status, Status::kTimeout);
   EXPECT_TRUE(r.path_M.empty());
   // The field and A* notice the deadline within their first 4096 / 1024 cells.
   GridSearch search(g, s);
@@ -130,7 +204,7 @@ TEST(Planner, ExpiredDeadlineIsTimeout) {
   // A cancelled deadline counts as expired.
   const Deadline cancelled = Deadline::never();
   cancelled.cancel();
-  EXPECT_EQ(p.plan({.start_M = {1, 1}, .goal_M = {9, 1}, .deadline = cancelled}).status, PlanStatus::kTimeout);
+  EXPECT_EQ(p.plan({.start_M = {1, 1}, .goal_M = {9, 1}}, cancelled).status, Status::kTimeout);
 }
 
 TEST(Planner, SameRequestSameSeedSamePlan) {
@@ -143,10 +217,10 @@ TEST(Planner, SameRequestSameSeedSamePlan) {
   h.p_M = {7.0, 1.2};
   h.v_M = {-0.8, 0.0};
   const PlanRequest req{.start_M = {1, 1}, .goal_M = {9, 1}, .people = {h}, .seed = 5};
-  const PlanResult a = p1.plan(req);
-  const PlanResult b = p2.plan(req);
-  const PlanResult c = p1.plan(req);  // warm field: the same path as the cold one
-  ASSERT_EQ(a.status, PlanStatus::kOk);
+  const PlanResult a = p1.plan(req, Deadline::never());
+  const PlanResult b = p2.plan(req, Deadline::never());
+  const PlanResult c = p1.plan(req, Deadline::never());  // warm field: the same path as the cold one
+  ASSERT_EQ(a.status, Status::kExact);
   ASSERT_EQ(a.path_M.size(), b.path_M.size());
   ASSERT_EQ(a.path_M.size(), c.path_M.size());
   for (std::size_t i = 0; i < a.path_M.size(); ++i) {
@@ -167,8 +241,8 @@ TEST(BundledMap, SocialPlanThroughCorridorAndDoorKeepsRightAndClear) {
   const OccupancyGrid g = loadRosMap(dataDir() / "maps" / "corridor_door_hall.yaml");
   const Structure s = buildStructure(g);
   SocialPlanner p(g, s, RuleSet{});
-  const PlanResult r = p.plan({.start_M = {2.0, 2.0}, .goal_M = {28.0, 10.0}});
-  ASSERT_EQ(r.status, PlanStatus::kOk);
+  const PlanResult r = p.plan({.start_M = {2.0, 2.0}, .goal_M = {28.0, 10.0}}, Deadline::never());
+  ASSERT_EQ(r.status, Status::kExact);
   bool through_door = false;
   int corridor = 0, right_half = 0;
   for (const Vec2& q : r.path_M) {
@@ -182,8 +256,9 @@ TEST(BundledMap, SocialPlanThroughCorridorAndDoorKeepsRightAndClear) {
   EXPECT_TRUE(through_door);
   ASSERT_GT(corridor, 50);
   EXPECT_GE(right_half, 0.9 * corridor);
-  const PlanResult shortest = p.planShortest({.start_M = {2.0, 2.0}, .goal_M = {28.0, 10.0}});
-  ASSERT_EQ(shortest.status, PlanStatus::kOk);
+  ShortestPlanner plain(g, s, RuleSet{}.robot.radius_m, ShortestParams{.wall_margin_m = 0.0});
+  const PlanResult shortest = plain.plan({.start_M = {2.0, 2.0}, .goal_M = {28.0, 10.0}}, Deadline::never());
+  ASSERT_EQ(shortest.status, Status::kExact);
   EXPECT_LE(r.length_m, 1.15 * shortest.length_m);
 }
 

@@ -25,7 +25,7 @@ TEST(Replay, SocialRobotHasNoCollisionAndCutsTheThesisScoreBy85Percent) {
   for (const Scenario& s : suite) {
     const ScenarioRun r = runScenario(s, PlannerKind::kSocial, rules, 1);
     EXPECT_EQ(r.metrics.collisions, 0) << s.name;
-    if (s.name.find("students03") == std::string::npos) EXPECT_TRUE(r.metrics.success) << s.name;
+    if (s.name.find("students03") == std::string::npos) EXPECT_TRUE(r.metrics.reached) << s.name;
     for (const SimEvent& e : r.sim.events) {
       reasoned += e.type == "side_chosen" && e.person >= 0;
       crowd += e.type == "crowd" && e.reason == "enter";

@@ -47,7 +47,7 @@ TEST(Safety, WalkerStepsOutFromBehindAnOccluderAcrossThePath) {
   EXPECT_TRUE(on.metrics.success);
   const ScenarioRun off = runScenario(s, PlannerKind::kSocial, R, 1, withSafety(false));
   EXPECT_GE(off.metrics.collisions, 1) << "the scenario no longer needs the safety layer";
-  EXPECT_GT(on.metrics.min_person_distance_m, 0.3 + 0.25 + 0.1);
+  EXPECT_GT(on.metrics.min_person_distance_m.value_or(0.0), 0.3 + 0.25 + 0.1);
 }
 
 TEST(Safety, WalkerHeadingAtTheRobotWhileItTurnsIsAvoided) {

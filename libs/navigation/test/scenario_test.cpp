@@ -54,7 +54,7 @@ TEST(Scenario, CorridorHeadOnPassesOnPersonsLeftInRightHalf) {
     }
   }
   EXPECT_GT(r.metrics.narrow_crossings, 3);
-  EXPECT_GE(r.metrics.right_half_share, 0.9);
+  EXPECT_GE(r.metrics.right_half_share.value_or(0.0), 0.9);
   EXPECT_EQ(r.metrics.intimate_time_s, 0.0);
 }
 
@@ -166,7 +166,7 @@ TEST(Scenario, WideHallPathIsCloseToShortestNotVoronoi) {
   const ScenarioRun social = run("wide_hall");
   const ScenarioRun vor = run("wide_hall", PlannerKind::kVoronoi);
   expectSafe(social);
-  EXPECT_LE(social.metrics.path_ratio, 1.1);
+  EXPECT_LE(social.metrics.path_ratio.value_or(99.0), 1.1);
   EXPECT_LT(social.metrics.path_length_m, vor.metrics.path_length_m - 0.5);
 }
 
@@ -179,6 +179,28 @@ TEST(Scenario, NarrowDoorCrossedNearItsMiddle) {
     if ((a.x() - 8.0) * (b.x() - 8.0) <= 0 && a.x() != b.x()) {
       const double y = a.y() + (b.y() - a.y()) * (8.0 - a.x()) / (b.x() - a.x());
       EXPECT_NEAR(y, 6.5, 0.15);
+    }
+  }
+}
+
+// The baselines used to scrape walls on empty maps (28 contacts in 40 runs: the path was
+// string-pulled at exactly the robot radius and pure pursuit cut its corners), so their path
+// ratio came out below 1. With the wall margin they keep clear and their paths are no shorter
+// than the true shortest path; every local planner is checked the same way.
+TEST(Scenario, BaselinesDoNotScrapeWallsOnMapsWithoutPeople) {
+  for (const char* name : {"wide_hall", "narrow_door", "blind_corner"}) {
+    // (The DWA baseline is left out: it still stalls in local minima of its objective, see
+    // docs/navigation.md.)
+    for (PlannerKind k : {PlannerKind::kShortest, PlannerKind::kVoronoi, PlannerKind::kReactive,
+                          PlannerKind::kPredictive, PlannerKind::kSocialForce}) {
+      // A generous planning deadline: the wall-clock cut-off must not decide a run on a loaded CI box.
+      ControllerParams params;
+      params.plan_deadline_s = 10.0;
+      const ScenarioRun r = runScenario(*scriptedScenario(name), k, rules(), 7, params);
+      EXPECT_TRUE(r.metrics.reached) << name << " " << toString(k);
+      EXPECT_EQ(r.metrics.collisions, 0) << name << " " << toString(k);
+      // No shorter than the shortest path, up to the 0.3 m goal tolerance where the run ends.
+      EXPECT_GE(r.metrics.path_length_m + 0.3, 0.999 * r.metrics.shortest_length_m) << name << " " << toString(k);
     }
   }
 }

@@ -94,6 +94,7 @@ class GuideController : public navigation::RobotController {
   int person_;
   Vec2 goal_ = Vec2::Zero();
   std::unique_ptr<navigation::SocialPlanner> planner_;
+  std::unique_ptr<navigation::ShortestPlanner> shortest_;  ///< at the robot radius, no wall margin
   std::unique_ptr<navigation::GridSearch> search_;
   std::unique_ptr<StateMachine> sm_;
   PathFollower follower_;
@@ -155,6 +156,7 @@ class FollowPersonController : public navigation::RobotController {
   double close_m_;
   Vec2 goal_ = Vec2::Zero();
   std::unique_ptr<navigation::SocialPlanner> planner_;
+  std::unique_ptr<navigation::ShortestPlanner> shortest_;  ///< at the robot radius, no wall margin
   PathFollower follower_;
   bool chasing_ = false;
   double last_plan_ = -1e9;

@@ -46,6 +46,10 @@ struct GuideMetrics {
   double time_ratio = 0.0;     ///< total / direct
   bool broke_off = false;      ///< the guide ended the tour (break)
   double min_person_distance_m = 0.0;
+  /// The guided person's comfort: contact episodes (robot and person discs overlapping) and time
+  /// the robot spent inside their personal or intimate space (rules.yaml proximity regions).
+  int person_contacts = 0;
+  double person_personal_time_s = 0.0;
 };
 
 struct GuideRun {

@@ -107,7 +107,9 @@ struct StateChange {
 /// kDisengaged, which counts from `disengaged_since_s`.
 class StateMachine {
  public:
-  explicit StateMachine(const GuideParams& params, GuideState initial = GuideState::kGuide, double t0 = 0.0);
+  /// Keeps its own copy of `params` (a temporary may be passed; a later change to the caller's
+  /// object does not reach a running machine).
+  explicit StateMachine(GuideParams params, GuideState initial = GuideState::kGuide, double t0 = 0.0);
 
   /// Applies at most one transition at time t; returns it if one was taken.
   std::optional<StateChange> update(double t_s, const TriggerValues& triggers);
@@ -115,9 +117,10 @@ class StateMachine {
   GuideState state() const { return state_; }
   double enteredAt() const { return entered_; }
   const std::vector<StateChange>& history() const { return history_; }
+  const GuideParams& params() const { return params_; }
 
  private:
-  const GuideParams& params_;
+  GuideParams params_;
   GuideState state_;
   double entered_;
   std::array<double, kTriggerCount> true_since_{};

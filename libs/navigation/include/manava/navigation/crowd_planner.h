@@ -11,6 +11,9 @@
 #include <vector>
 
 #include "manava/core/deadline.h"
+#include "manava/core/params.h"
+#include "manava/core/status.h"
+#include "manava/navigation/global_planner.h"
 #include "manava/navigation/people.h"
 #include "manava/navigation/rules.h"
 #include "manava/navigation/structure.h"
@@ -35,11 +38,36 @@ struct CrowdPlannerParams {
   double contact_gap_m = 0.25;        ///< body gap below which a step collides (a margin: walkers turn)
   double heuristic_weight = 1.0;      ///< > 1: weighted A*, fewer expansions, paths within this factor
   int max_expansions = 6000;
+
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    // speeds_mps (a list) is not in the field list yet: params.h reads scalars, structs and maps.
+    using namespace params;
+    v("step_s", p.step_s, between(0.05, 5.0));
+    v("horizon_s", p.horizon_s, positive());
+    v("headings", p.headings, between(4, 64));
+    v("max_turn_deg", p.max_turn_rad, degrees(between(1, 180)));
+    v("cell_m", p.cell_m, between(0.02, 2.0));
+    v("window_m", p.window_m, positive());
+    v("people_range_m", p.people_range_m, positive());
+    v("turn_cost_per_rad", p.turn_cost_per_rad, nonNegative());
+    v("distance_cost_per_m", p.distance_cost_per_m, nonNegative());
+    v("retreat_cost_per_m", p.retreat_cost_per_m, nonNegative());
+    v("uncertainty_discount", p.uncertainty_discount, fraction());
+    v("contact_gap_m", p.contact_gap_m, nonNegative());
+    v("heuristic_weight", p.heuristic_weight, atLeast(1.0));
+    v("max_expansions", p.max_expansions, between(1, 10000000));
+  }
 };
 
 /// A space–time path: positions at t = 0, step_s, 2 step_s, … (the first is the start).
 struct CrowdPlan {
-  bool ok = false;
+  /// exact: the search reached its horizon or the goal; approximate: stopped by its expansion
+  /// budget or the deadline with a partial path (the best node of the deepest layer reached);
+  /// timeout: the deadline passed before any step; infeasible: every step from the start collides.
+  Status status = Status::kInfeasible;
+  std::vector<FailureRecord> failures;
+  bool ok() const { return hasSolution(status); }
   std::vector<Vec2> p_M;
   std::vector<double> t_s;
   double cost = 0.0;
@@ -51,10 +79,16 @@ struct CrowdPlan {
 
 /// The search. Borrows grid and structure; not thread-safe (its scratch is reused, so a call
 /// allocates nothing once warm). Deterministic: equal inputs give equal plans.
-class CrowdPlanner {
+class CrowdPlanner : public GlobalPlanner {
  public:
   CrowdPlanner(const OccupancyGrid& grid, const Structure& structure, const RuleSet& rules,
                CrowdPlannerParams params = {});
+
+  const char* name() const override { return "crowd"; }
+  /// The GlobalPlanner form: from the request's start (heading start_heading_rad, speed |start
+  /// velocity|) towards its goal by straight-line distance to go; the space–time path sampled
+  /// densely. Endpoints are checked first (checkEndpoints).
+  PlanResult plan(const PlanRequest& req, const Deadline& deadline) override;
 
   /// Lower bound of the remaining travel distance (metres) from a point; +inf where unreachable.
   using DistanceToGo = std::function<double(const Vec2&)>;

@@ -16,7 +16,8 @@ namespace manava::navigation {
 
 /// A person of a scenario: its start state and how it moves.
 struct PersonSpec {
-  enum class Kind { kScripted, kReplay, kSocialForce } kind = Kind::kScripted;
+  /// kYieldingReplay: the recorded track, yielding to the robot (reactive_people.h).
+  enum class Kind { kScripted, kReplay, kSocialForce, kYieldingReplay } kind = Kind::kScripted;
   PersonState initial;
   std::vector<Vec2> waypoints_M;  ///< scripted / social-force goals
   double speed_mps = 1.0;
@@ -53,6 +54,21 @@ std::vector<Scenario> replayScenarios(const std::filesystem::path& shared_data_d
 /// 60 s windows each (none the same as replayScenarios'), four robot start/goal pairs on the open
 /// space (across, both diagonals, along): 60 runs. Empty when the data is absent.
 std::vector<Scenario> extendedReplayScenarios(const std::filesystem::path& shared_data_dir);
+
+/// The scenario with every replayed person made reactive (a yielding replay of the same track).
+Scenario withReactivePeople(Scenario s);
+
+/// Evaluation sets of issue 16 (needs shared data; empty when absent). Each run is a (window,
+/// start/goal pair, track jitter) of real UCY tracks; people are yielding replays. Held out from
+/// the tuning sets (replayScenarios, extendedReplayScenarios) by placement: the open-space tracks
+/// are turned by 90° and the robot routes are new; the recordings' time spans are all covered by
+/// the tuning windows (three files only), so the windows themselves overlap them in time.
+///  - "open": zara01, zara02, students03 on the 30 m x 20 m open space: 3 files x 6 windows x 4
+///    pairs x 3 jitters = 216 runs.
+///  - "laas": zara01 / zara02 clipped to the LAAS map's free space around its widest area plus an
+///    8-walker room-to-room social-force crowd: 2 files x 3 windows x 3 jitters x 3 pairs x 2
+///    crowd seeds = 108 runs.
+std::vector<Scenario> evaluationScenarios(const std::filesystem::path& shared_data_dir, const std::string& set);
 
 /// A run of one planner on one scenario.
 struct ScenarioRun {

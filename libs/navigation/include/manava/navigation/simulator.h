@@ -65,6 +65,21 @@ class PersonBehaviour {
   virtual void step(const WorldView& view, PersonState& self, Rng& rng) = 0;
   /// Whether the person is in the scene at time t (replayed tracks appear and leave).
   virtual bool active(double /*t_s*/) const { return true; }
+  /// True for behaviours that react to the robot and know their undisturbed motion (a yielding
+  /// replay): the simulator then records how far the robot pushed them off it.
+  virtual bool reacts() const { return false; }
+  /// Where the person would be at time t without the robot (reacting behaviours only).
+  virtual Vec2 undisturbedAt(double /*t_s*/) const { return Vec2::Zero(); }
+  /// Schedule lag at time t: how far behind the undisturbed motion the person is (s).
+  virtual double delayAt(double /*t_s*/) const { return 0.0; }
+};
+
+/// The robot's effect on one person over a run (zero for people who do not react).
+struct PersonEffect {
+  bool reacts = false;
+  double mean_deviation_m = 0.0;  ///< mean distance from the undisturbed position while active
+  double delay_s = 0.0;           ///< schedule lag when last active
+  double stopped_s = 0.0;         ///< time slower than 0.1 m/s while the undisturbed motion moved
 };
 
 /// Drives the robot. Controllers own their planners and report events and planning times.
@@ -79,6 +94,9 @@ class RobotController {
   virtual const std::vector<double>& planTimesMs() const = 0;
   /// The path currently followed (for SVG), frame M.
   virtual const std::vector<Vec2>& currentPath() const = 0;
+  /// True when the controller cannot go on (no path to the goal exists): the run ends there,
+  /// unsuccessful, instead of idling until max_time_s.
+  virtual bool gaveUp() const { return false; }
 };
 
 /// Simulation settings. Deterministic: equal settings, people and seed give equal runs.
@@ -107,6 +125,7 @@ struct SimResult {
   std::vector<int> person_ids;
   std::vector<double> person_radii;
   std::vector<std::vector<TrajectorySample>> people;  ///< per person, one sample per step
+  std::vector<PersonEffect> people_effect;            ///< per person
   std::vector<SimEvent> events;
   std::vector<double> plan_ms;
   std::vector<Vec2> last_path_M;
@@ -164,6 +183,7 @@ class Simulation {
   std::vector<std::uint8_t> visible_;
   std::vector<Cell> hidden_cells_;
   SimResult log_;
+  std::vector<int> effect_samples_;  ///< per person: samples summed into people_effect deviation
   RobotController* controller_ = nullptr;
 };
 

@@ -1,8 +1,8 @@
 // The socially-aware planner (thesis §6.2.3–§6.2.8, Algorithms .1–.3; spec ch06 §4–§9):
 // A* through milestones, IBL crossing points adjusted by the static rules to a fixed point,
 // C² smoothing, then humans/groups checked nearest first with linear prediction and a
-// conflict-avoidance decision tree that adds milestones, and replanning. Also the baselines
-// (plain shortest path, Voronoi-skeleton path).
+// conflict-avoidance decision tree that adds milestones, and replanning. The baselines (shortest,
+// Voronoi) are separate GlobalPlanners (global_planner.h).
 #pragma once
 
 #include <cstdint>
@@ -13,63 +13,12 @@
 
 #include "manava/core/deadline.h"
 #include "manava/navigation/cost_field.h"
+#include "manava/navigation/global_planner.h"
 #include "manava/navigation/grid_search.h"
 #include "manava/navigation/people.h"
 #include "manava/navigation/rules.h"
 
 namespace manava::navigation {
-
-/// Path-dependent IBL labels of Algorithm .2 plus PROCESSED of Algorithm .1.
-enum class CrossingLabel { kWide, kNarrow, kCorridorEntry, kCorridorExit, kInactive };
-const char* toString(CrossingLabel l);
-
-/// One crossed IBL: where the path crosses it, oriented by the travel direction.
-struct Crossing {
-  int ibl = -1;
-  Vec2 point_M = Vec2::Zero();
-  Vec2 left_end_M = Vec2::Zero();   ///< E_L: the IBL end on the robot's left when crossing
-  Vec2 right_end_M = Vec2::Zero();  ///< E_R
-  double s_m = 0.0;                 ///< crossing point distance from E_L along the IBL
-  CrossingLabel label = CrossingLabel::kWide;
-  bool processed = false;  ///< moved by a static rule; a fixed milestone afterwards
-  std::string rule;        ///< rule that moved it last ("S1", "C2", "S4")
-};
-
-/// A diagnostic event of a planning call (spec §13 outputs).
-struct PlanEvent {
-  std::string type;         ///< "replan", "side_chosen", "wait", "c3_blocked"
-  std::string reason;       ///< personal_space | wrong_side | group | obstacle | S2 | S3 | P3 | C1 | detour
-  int person = -1;          ///< person id (or first member of a group)
-  std::string side;         ///< "left" / "right" of the person, when relevant
-  double distance_m = 0.0;  ///< robot–person distance when decided
-};
-
-enum class PlanStatus { kOk, kWait, kNoPath, kTimeout };
-const char* toString(PlanStatus s);
-
-/// What the planner is asked. `people` are the visible ones, as tracked now (time 0 of the
-/// prediction). Frame M.
-struct PlanRequest {
-  Vec2 start_M = Vec2::Zero();
-  Vec2 start_velocity_M = Vec2::Zero();  ///< clamps the spline's start tangent when moving
-  Vec2 goal_M = Vec2::Zero();
-  std::vector<PersonState> people;
-  Deadline deadline = Deadline::never();
-  std::uint64_t seed = 1;  ///< reserved for randomized tie-breaks; equal seeds give equal plans
-};
-
-struct PlanResult {
-  PlanStatus status = PlanStatus::kNoPath;
-  std::vector<Vec2> milestones_M;          ///< the final ordered milestones (start … goal)
-  std::vector<Vec2> path_M;                ///< the smooth path sampled about every 5 cm
-  std::vector<Crossing> crossings;         ///< of the last static iteration
-  std::vector<Vec2> dynamic_milestones_M;  ///< FM_D: milestones added for people
-  std::vector<PlanEvent> events;
-  int static_iterations = 0;
-  int dynamic_iterations = 0;
-  double length_m = 0.0;
-  double plan_ms = 0.0;
-};
 
 /// A predicted conflict between a path and a person or group (spec §6 decision logic).
 struct Conflict {
@@ -81,25 +30,29 @@ struct Conflict {
   double side = 0.0;        ///< +1: path passes on the person's left, -1: right
 };
 
-/// Which planner a run uses (the thesis's comparison plus the baselines).
-enum class PlannerKind { kSocial, kShortest, kVoronoi, kReactive };
+/// Which planner a run uses (the thesis's comparison plus the baselines): social (Alg. .1–.3 with
+/// the safety filter and crowd mode), shortest / Voronoi path followed blindly, reactive (PRR:
+/// people as frozen obstacles), predictive (shortest path + the same safety filter without its
+/// social terms), dwa (shortest path + a dynamic-window local planner, people as moving
+/// obstacles), social_force (shortest path + the robot driven by the social-force model).
+enum class PlannerKind { kSocial, kShortest, kVoronoi, kReactive, kPredictive, kDwa, kSocialForce };
 const char* toString(PlannerKind k);
 std::optional<PlannerKind> plannerKindFromString(const std::string& s);
 
 /// The planner. Borrows the grid and structure (which may be updated between calls, e.g. by
 /// updateStructureLocal) and copies the rules.
-class SocialPlanner {
+class SocialPlanner : public GlobalPlanner {
  public:
   SocialPlanner(const OccupancyGrid& grid, const Structure& structure, RuleSet rules);
 
+  const char* name() const override { return "social"; }
   /// Algorithm .1 with Algorithm .3 in the loop: a smooth socially-aware path. Searches towards
   /// the goal use the cached cost field, so a replan with the same goal costs O(path); a
-  /// deadline already expired on entry gives kTimeout without a path.
-  PlanResult plan(const PlanRequest& req);
-  /// Baseline: A* shortest path, string-pulled at the robot radius (people ignored).
-  PlanResult planShortest(const PlanRequest& req, const std::vector<std::uint8_t>* extra_blocked = nullptr);
-  /// Baseline: the path along the Voronoi skeleton (maximum clearance).
-  PlanResult planVoronoi(const PlanRequest& req);
+  /// deadline already expired on entry gives kTimeout without a path. When no path keeps C.3
+  /// (every way to the goal crosses a passage narrower than d3) the plan is made with C.3 relaxed:
+  /// kApproximate, relaxed_rules {"C3"}, a FailureRecord and a "c3_relaxed" event saying how many
+  /// passages and the narrowest.
+  PlanResult plan(const PlanRequest& req, const Deadline& deadline) override;
 
   /// The first conflict of `path_M` (followed at the nominal speed from its first point) with
   /// the people, nearest entity first; groups are checked as one entity with enlarged regions.
@@ -126,12 +79,19 @@ class SocialPlanner {
   const CostFieldStats& costFieldStats() const { return field_.stats(); }
   /// Static distance (metres) from p_M to the goal of the last plan(), read off the cached cost
   /// field; +inf where unreachable at the robot's radius, or before any plan built the field.
-  double distanceToGoal(const Vec2& p_M) const { return field_.costToGoal(grid_.cellAt(p_M)); }
+  /// When the last plan relaxed C.3, the distance is read off the field without the C.3 set.
+  double distanceToGoal(const Vec2& p_M) const {
+    return (last_relaxed_ ? field_relaxed_ : field_).costToGoal(grid_.cellAt(p_M));
+  }
   /// Drops every cache (cost field, traversability): the next plan is a cold one.
-  void invalidateCaches() { field_.invalidate(); }
+  void invalidateCaches() {
+    field_.invalidate();
+    field_relaxed_.invalidate();
+  }
 
  private:
   struct StaticState;
+  PlanResult planWith(const PlanRequest& req, const Deadline& dl, bool relax_c3);
   bool staticPlan(const std::vector<Vec2>& fixed, StaticState& st, PlanResult& out, const Deadline& dl);
   std::vector<Vec2> smooth(const std::vector<Vec2>& milestones, const Vec2& v0) const;
   std::vector<Vec2> avoidanceMilestones(const Conflict& c, const std::vector<Vec2>& path,
@@ -142,6 +102,8 @@ class SocialPlanner {
   RuleSet rules_;
   GridSearch search_;
   GoalCostField field_;
+  GoalCostField field_relaxed_;  ///< without the C.3 blocked set (used only when C.3 is relaxed)
+  bool last_relaxed_ = false;
 };
 
 }  // namespace manava::navigation
