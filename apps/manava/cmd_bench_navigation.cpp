@@ -119,7 +119,7 @@ MANAVA_BENCH_TARGET(
       auto eval = std::make_shared<std::string>();
       auto limit = std::make_shared<int>(0);
       auto planners = std::make_shared<std::vector<std::string>>(
-          std::vector<std::string>{"social", "predictive", "social_force", "reactive"});
+          std::vector<std::string>{"social", "predictive", "dwa", "social_force", "reactive"});
       sub.add_option("--eval", *eval,
                      "run an issue-16 evaluation set instead (people yield): open (216 runs) | "
                      "laas (108 runs)")
@@ -142,8 +142,9 @@ MANAVA_BENCH_TARGET(
         if (*extended) {
           for (Scenario& s : extendedReplayScenarios(manava::sharedDataDir())) suite.push_back(std::move(s));
         }
-        const PlannerKind kinds[] = {PlannerKind::kSocial,   PlannerKind::kPredictive, PlannerKind::kSocialForce,
-                                     PlannerKind::kReactive, PlannerKind::kShortest,   PlannerKind::kVoronoi};
+        const PlannerKind kinds[] = {PlannerKind::kSocial,      PlannerKind::kPredictive, PlannerKind::kDwa,
+                                     PlannerKind::kSocialForce, PlannerKind::kReactive,   PlannerKind::kShortest,
+                                     PlannerKind::kVoronoi};
         nlohmann::json j;
         j["runs"] = nlohmann::json::array();
         std::map<std::string, std::map<std::string, double>> totals;  // planner -> set -> discomfort

@@ -48,9 +48,12 @@ RobotCommand DwaPlanner::command(const WorldView& view, const Vec2& carrot) cons
       }
       // Admissible: it can stop before the nearest contact at the robot's deceleration.
       if (!ok || v > std::sqrt(2.0 * rp.max_accel_mps2 * std::max(0.0, min_gap))) continue;
+      // Progress towards the carrot over the rollout (normalised to [-1, 1]) plus the end
+      // heading's alignment with it: standing still never beats moving towards it.
       const Vec2 to = carrot - p;
-      const double heading =
-          to.norm() < 1e-6 ? 1.0 : 0.5 * (1.0 + std::cos(wrapAngle(std::atan2(to.y(), to.x()) - th)));
+      const double progress = ((carrot - r0.p_M).norm() - to.norm()) / (rp.max_speed_mps * P.horizon_s);
+      const double align = to.norm() < 1e-6 ? 1.0 : 0.5 * (1.0 + std::cos(wrapAngle(std::atan2(to.y(), to.x()) - th)));
+      const double heading = 0.5 * align + progress;
       const double score = P.heading_weight * heading + P.clearance_weight * (min_gap / P.clearance_cap_m) +
                            P.velocity_weight * (v / rp.max_speed_mps);
       if (score > best) {

@@ -9,7 +9,7 @@
 namespace manava::navigation {
 
 YieldingReplayBehaviour::YieldingReplayBehaviour(Track track, YieldParams params)
-    : track_(std::move(track)), params_(params), clock_s_(track_.start()) {}
+    : track_(std::move(track)), params_(params), clock_s_(std::max(track_.start(), 0.0)) {}  // runs start at t = 0
 
 void YieldingReplayBehaviour::step(const WorldView& view, PersonState& self, Rng& /*rng*/) {
   const YieldParams& P = params_;

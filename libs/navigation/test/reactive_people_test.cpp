@@ -107,6 +107,21 @@ TEST(YieldingReplay, StepsAsideForTheRobotAndTheEffectIsMeasured) {
   EXPECT_LT(std::abs(last.p_M.y() - 5.0), 0.3);
 }
 
+// A track that began before the run (windows cut recordings mid-walk) continues from where it is
+// at t = 0; it used to restart from its first sample, seconds behind.
+TEST(YieldingReplay, ATrackStartedBeforeTheRunContinuesFromItsPositionAtZero) {
+  const OccupancyGrid g = walledArea(20.0, 10.0);
+  Simulation sim(g, RuleSet{}, SimConfig{.max_time_s = 1.0});
+  const Track t = straight(1, {2.0, 2.0}, {18.0, 2.0}, 1.0, -5.0);  // at x = 7 when the run starts
+  sim.addPerson(replayedPerson(t).initial, std::make_unique<YieldingReplayBehaviour>(t));
+  sim.setRobot(RobotState{.p_M = {10.0, 8.0}}, {10.0, 9.0});
+  StandStill robot;
+  const SimResult r = sim.run(robot);
+  ASSERT_GE(r.people[0].size(), 2u);
+  EXPECT_NEAR(r.people[0][1].p_M.x(), 7.1, 0.05);
+  EXPECT_LT(r.people_effect[0].delay_s, 0.05);
+}
+
 TEST(RoomToRoomCrowd, WalkersStartAndTurnInFreeSpaceDeterministically) {
   // Two 8 m rooms joined by a 2 m door.
   OccupancyGrid g = walledArea(20.0, 8.0);

@@ -189,10 +189,8 @@ TEST(Scenario, NarrowDoorCrossedNearItsMiddle) {
 // than the true shortest path; every local planner is checked the same way.
 TEST(Scenario, BaselinesDoNotScrapeWallsOnMapsWithoutPeople) {
   for (const char* name : {"wide_hall", "narrow_door", "blind_corner"}) {
-    // (The DWA baseline is left out: it still stalls in local minima of its objective, see
-    // docs/navigation.md.)
     for (PlannerKind k : {PlannerKind::kShortest, PlannerKind::kVoronoi, PlannerKind::kReactive,
-                          PlannerKind::kPredictive, PlannerKind::kSocialForce}) {
+                          PlannerKind::kPredictive, PlannerKind::kDwa, PlannerKind::kSocialForce}) {
       // A generous planning deadline: the wall-clock cut-off must not decide a run on a loaded CI box.
       ControllerParams params;
       params.plan_deadline_s = 10.0;
