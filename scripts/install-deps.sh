@@ -8,12 +8,15 @@ pkgs=(
   libqhull-dev libassimp-dev libembree-dev libtbb-dev libyaml-cpp-dev nlohmann-json3-dev
   libcli11-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   libompl-dev libnlopt-cxx-dev libcpp-httplib-dev
-  nodejs npm chromium
+  chromium
 )
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# The viewer's front end is built with Node.js and npm; a machine that already has them (e.g. from
+# NodeSource, whose nodejs conflicts with Debian's npm) keeps its own.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then missing+=(nodejs npm); fi
 if [ ${#missing[@]} -eq 0 ]; then
   exit 0
 fi
