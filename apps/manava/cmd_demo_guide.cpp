@@ -50,6 +50,7 @@ DemoSection guideSection(const DemoContext& ctx) {
       s.view["maps"][map_key] = viewer::mapView(sc->map, navigation::buildStructure(sc->map));
     nlohmann::json v = viewer::runView("guide — " + person, "guide", run.sim, map_key);
     v["planner"] = "guide";
+    v["regions"] = viewer::regionsView(rules.proximity);
     v["states"] = j["states"];
     v["metrics"] = j["metrics"];
     v["path"] = nlohmann::json::array();

@@ -52,6 +52,7 @@ DemoSection navigationSection(const DemoContext& ctx) {
       if (!s.view["maps"].contains(name)) s.view["maps"][name] = viewer::mapView(scenario->map, run.structure);
       nlohmann::json v = viewer::runView(name + " — " + toString(kind), "navigation", run.sim, name);
       v["planner"] = toString(kind);
+      v["regions"] = viewer::regionsView(rules.proximity);
       v["metrics"] = j;
       s.view["runs"].push_back(std::move(v));
 #endif

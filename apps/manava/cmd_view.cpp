@@ -9,6 +9,7 @@
 #include "manava/core/error.h"
 #include "manava/core/file_io.h"
 #include "manava/navigation/grid_map.h"
+#include "manava/navigation/rules.h"
 #include "manava/navigation/structure.h"
 #include "manava/perspective/perspective_engine.h"
 #include "manava/viewer/page.h"
@@ -44,6 +45,7 @@ nlohmann::json runViews(const ViewOptions& o, nlohmann::json& maps) {
           InputIssue{{file, 0, 0}, "--map", "the run's map YAML (this RUN.json names no \"map\")", "nothing"});
     }
     runs.push_back(viewer::runViewFromJson(run, file, map));  // refuses a non-run before the map loads
+    runs.back()["regions"] = viewer::regionsView(navigation::defaultRuleSet().proximity);
     if (!maps.contains(map)) maps[map] = mapViewOf(map);
   }
   return runs;

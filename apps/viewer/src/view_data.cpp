@@ -170,6 +170,15 @@ nlohmann::json runView(const std::string& label, const std::string& kind, const 
           {"path", path}};
 }
 
+nlohmann::json regionsView(const navigation::ProximityParams& proximity) {
+  auto shape = [](const navigation::RegionShape& r) {
+    return nlohmann::json{{"front", r.front_m}, {"back", r.back_m}, {"left", r.left_m}, {"right", r.right_m}};
+  };
+  return {{"intimate", shape(proximity.intimate)},
+          {"personal", shape(proximity.personal)},
+          {"social", shape(proximity.social)}};
+}
+
 namespace {
 
 double num(const nlohmann::json& o, const char* key, double fallback = 0.0) {

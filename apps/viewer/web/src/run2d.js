@@ -243,11 +243,35 @@ class RunCard {
     for (const p of this.run.people) {
       const smp = p.samples[sampleAt(p.samples, t)];
       if (!smp || !smp[4]) continue;
+      if (this.options.regions && this.run.regions) {
+        this.region(ctx, smp, this.run.regions.social, 'rgba(234,88,12,0.06)', 'rgba(234,88,12,0.35)', W, H);
+        this.region(ctx, smp, this.run.regions.personal, 'rgba(234,88,12,0.14)', 'rgba(234,88,12,0.7)', W, H);
+      }
       this.disc(ctx, smp, p.radius || 0.25, '#ea580c', W, H);
     }
     const r = this.robotAt(t);
     if (r) this.disc(ctx, r, 0.3, '#15803d', W, H);
     if (this.plots) for (const u of this.plots) u.redraw(false, false);
+  }
+
+  /// A proximity region: front and rear half-ellipses in the person's frame, turned by its heading.
+  region(ctx, smp, r, fill, stroke, W, H) {
+    const c = Math.cos(smp[3]);
+    const s = Math.sin(smp[3]);
+    ctx.beginPath();
+    for (let k = 0; k <= 48; ++k) {
+      const a = (k / 48) * 2 * Math.PI;
+      const x = (Math.cos(a) >= 0 ? r.front : r.back) * Math.cos(a);
+      const y = (Math.sin(a) >= 0 ? r.left : r.right) * Math.sin(a);
+      const q = this.toCanvas(smp[1] + c * x - s * y, smp[2] + s * x + c * y, W, H);
+      if (k === 0) ctx.moveTo(q[0], q[1]);
+      else ctx.lineTo(q[0], q[1]);
+    }
+    ctx.fillStyle = fill;
+    ctx.fill();
+    ctx.strokeStyle = stroke;
+    ctx.lineWidth = 1;
+    ctx.stroke();
   }
 
   disc(ctx, smp, radius, colour, W, H) {
@@ -268,7 +292,7 @@ class RunCard {
 export class RunView {
   constructor(root, runs) {
     this.runs = runs;
-    this.options = { voronoi: false, ibls: true };
+    this.options = { voronoi: false, ibls: true, regions: true };
     this.tEnd = Math.max(...runs.map((r) => (r.robot.length ? r.robot[r.robot.length - 1][0] : 0)));
     this.time = 0;
     this.slider = el('input', { type: 'range', id: 'run-scrub', min: 0, max: 1000, value: 0, oninput: () => this.seek((this.slider.value / 1000) * this.tEnd) });
@@ -277,7 +301,8 @@ export class RunView {
     this.eventBar = el('canvas', { id: 'run-events', width: 600, height: 14, title: 'events' });
     const toggles = el('div', {},
       checkbox('show-voronoi', 'Voronoi', this.options.voronoi, (on) => ((this.options.voronoi = on), this.redraw())),
-      checkbox('show-ibls', 'boundary lines', this.options.ibls, (on) => ((this.options.ibls = on), this.redraw())));
+      checkbox('show-ibls', 'boundary lines', this.options.ibls, (on) => ((this.options.ibls = on), this.redraw())),
+      checkbox('show-regions', "people's regions", this.options.regions, (on) => ((this.options.regions = on), this.redraw())));
     root.append(el('div', { class: 'timeline' }, this.playButton, el('div', { style: 'flex:1' }, this.slider, this.eventBar), this.label, toggles));
     const grid = el('div', { class: 'runs-grid' });
     root.append(grid);

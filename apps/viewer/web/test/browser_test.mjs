@@ -209,6 +209,13 @@ try {
   await page.click('#run-play');
   const after = parseFloat(await page.textContent('#run-time'));
   check(after > parseFloat(label) + 0.2 || after < parseFloat(label), `play advances the timeline (${label} -> ${after} s)`);
+  // The guide run (card 1) has its person in view: the proximity regions are drawn around it.
+  const withRegions = await shot(page.locator('#run-map-1'), 'viewer-run-regions.png');
+  await page.click('#show-regions');
+  const noRegions = await shot(page.locator('#run-map-1'), 'viewer-run-no-regions.png');
+  await page.click('#show-regions');
+  const regionPixels = differingPixels(withRegions, noRegions, 8);
+  check(regionPixels > 300, `people's regions toggle on the map (${regionPixels} pixels)`);
   const plots = await page.locator('#pane-runs .uplot').count();
   check(plots >= 2, `metric plots drawn (${plots})`);
   await shot(page.locator('body'), 'viewer-run.png');

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "manava/navigation/grid_map.h"
+#include "manava/navigation/rules.h"
 #include "manava/navigation/simulator.h"
 #include "manava/navigation/structure.h"
 #include "manava/perspective/perspective_engine.h"
@@ -34,6 +35,10 @@ nlohmann::json mapView(const navigation::OccupancyGrid& map, const navigation::S
 /// people: [{id, radius, samples: [[t, x, y, heading, active], ...]}], events[], path: [[x, y]]}.
 nlohmann::json runView(const std::string& label, const std::string& kind, const navigation::SimResult& sim,
                        const std::string& map_key);
+
+/// regions: {intimate, personal, social: {front, back, left, right}} in metres, person frame (x
+/// along the heading): the proximity regions the page draws around each person.
+nlohmann::json regionsView(const navigation::ProximityParams& proximity);
 
 /// The run view of a saved run: the JSON of `manava navigate --json` (path[], people[], events[],
 /// metrics) or of `manava guide --json` (robot[], person_trajectory[], states[], events[], route,
