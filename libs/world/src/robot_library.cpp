@@ -66,8 +66,9 @@ void parseSemantics(const YamlValue& root, const KinematicModel& km, const std::
   AgentSemantics& sem = model.semantics;
   sem.kind = AgentKind::Robot;
   collect(issues, [&] {
+    // gripper_geometry is read by the affordance layer (grasp synthesis), not here.
     root.allowOnly({"name", "eye", "fov", "arms", "neck", "torso", "mobile_base", "can_stand", "gripper",
-                    "upper_torso_links", "postures"});
+                    "gripper_geometry", "upper_torso_links", "postures"});
   });
   collect(issues, [&] {
     if (auto n = root.find("name")) model.name = n->asString();
@@ -147,7 +148,7 @@ void parseSemantics(const YamlValue& root, const KinematicModel& km, const std::
   });
   collect(issues, [&] {
     if (auto postures = root.find("postures")) {
-      postures->allowOnly({"standing", "sitting", "crouching"});
+      postures->allowOnly({"standing", "sitting", "crouching", "rest"});
       for (const std::string& name : postures->keys()) {
         const YamlValue preset = postures->at(name);
         if (!preset.isMap()) preset.fail("a mapping of joint name to value", preset.describe());
