@@ -20,6 +20,7 @@ DemoSection factsSection(const DemoContext& ctx) {
   situation::SituationAssessor sa(scene);
   sa.start(0.0);
   const nlohmann::json facts = situation::factsReport(sa, {situation::kRobotOwner, {}});
+  s.view["facts"] = facts;  // report.html's facts panel (docs/viewer.md)
   std::map<std::string, int> by_predicate;
   std::string t = fmt::format("{}: {} facts of the robot\n", scene.name, facts["facts"].size());
   for (const auto& f : facts["facts"]) {

@@ -81,6 +81,9 @@ Runner setupView(CLI::App& sub) {
   sub.add_flag("--open", o->open, "open the page in the desktop's browser (xdg-open)");
   sub.add_option("--html", o->html, "write a self-contained page to this file instead of serving");
   return [o]() {
+    // Before the libraries start worker threads: a stop signal must reach the server's waiter,
+    // not end the process from a pool thread (it waits, pending, while the document is built).
+    if (o->html.empty()) viewer::blockStopSignals();
     const nlohmann::json view = viewDocument(*o);
     if (!o->html.empty()) {
       writeFileAtomic(o->html, viewer::selfContainedHtml(view, view["title"].get<std::string>()));

@@ -135,6 +135,14 @@ void ViewServer::run() {
 
 void ViewServer::stop() { impl_->http.stop(); }
 
+void blockStopSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+}
+
 int ViewServer::runUntilSignal() {
   sigset_t set;
   sigemptyset(&set);

@@ -6,7 +6,7 @@
 //      against /data/view.json), the run timeline scrubs and the robot moves (in the pixels).
 //   2. the report.html of `manava demo`, opened from disk: 3D scene and plots render.
 import { spawn, execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
@@ -94,12 +94,23 @@ async function shot(locator, name) {
   return decodePng(buf);
 }
 
-// The later layers' documents, in the shapes docs/viewer.md names (their commands land elsewhere).
-const facts = { facts: [
+// The later layers' documents: the real `manava facts` / `manava affordances` output where this
+// build has those commands, else small documents in the shapes docs/viewer.md names.
+const sceneFile = join(repo, 'data/scenes/table-two-humans-pr2.yaml');
+const realJson = (args) => {
+  try {
+    return JSON.parse(execFileSync(exe, args, { stdio: ['ignore', 'pipe', 'ignore'], maxBuffer: 1 << 28 }).toString());
+  } catch {
+    return null;
+  }
+};
+const facts = realJson(['facts', sceneFile, '--json']) || { facts: [
   { subject: 'human1', predicate: 'can_see', target: 'box', value: true },
   { subject: 'box', predicate: 'is_on', target: 'table', value: true },
   { subject: 'human2', predicate: 'can_reach', target: 'bottle', value: false }] };
-const affordances = { candidates: [0, 1, 2, 3, 4].map((i) => ({ xyz: [-0.2 + 0.1 * i, 0.0, 0.8], weight: i / 4, support: 'table' })) };
+const affordances = realJson(['affordances', sceneFile, '--task', 'give', '--performer', 'pr2', '--target', 'human1', '--object', 'bottle', '--json'])
+  || { candidates: [0, 1, 2, 3, 4].map((i) => ({ xyz: [-0.2 + 0.1 * i, 0.0, 0.8], weight: i / 4, support: 'table' })) };
+console.log(`facts: ${facts.facts.length}, affordance candidates: ${affordances.candidates.length}`);
 const plan = { trajectories: [{ name: 'swing', agent: 'pr2', joint_names: ['r_shoulder_pan', 'r_shoulder_lift'],
   waypoints: [{ t: 0, q: [-0.6, 0.0] }, { t: 1, q: [0.0, 0.4] }, { t: 2, q: [0.6, 0.8] }] }] };
 for (const [name, doc] of Object.entries({ facts, affordances, plan })) writeFileSync(join(work, `${name}.json`), JSON.stringify(doc));
@@ -176,9 +187,11 @@ try {
   }
 
   // --- the later layers' panels ---
-  check((await page.locator('#facts-table tbody tr').count()) === (picked ? facts.facts.filter((f) => f.subject === picked || f.target === picked).length : 3),
-    'the facts panel lists the facts about the picked object');
-  check((await page.locator('#affordances-panel tbody tr').count()) === affordances.candidates.length, 'the affordance panel lists every candidate');
+  const about = facts.facts.filter((f) => !picked || f.subject === picked || f.target === picked).length;
+  const factRows = await page.locator('#facts-table tbody tr').count();
+  check(factRows === Math.min(400, about) && about > 0, `the facts panel lists the facts about the picked object (${factRows})`);
+  const candRows = await page.locator('#affordances-panel tbody tr').count();
+  check(candRows === Math.min(200, affordances.candidates.length), `the affordance panel lists the candidates (${candRows})`);
   const beforePlan = await shot(canvas, 'viewer-plan-start.png');
   await page.$eval('#plan-scrub', (el) => {
     el.value = '1000';
@@ -233,7 +246,11 @@ try {
   const img = await shot(page.locator('#scene-canvas canvas'), 'report-3d.png');
   const s = pixelStats(img);
   check(s.nonBackground > 0.2 && s.colours > 200, `report.html renders the 3D scene (${(100 * s.nonBackground).toFixed(0)} % off background)`);
-  const absent = await page.locator('#facts-panel, #affordances-panel, #plan-panel').count();
+  // Panels follow the data: the facts panel when the demo has a facts section, no affordance or plan panel.
+  const demoJson = JSON.parse(readFileSync(join(work, 'demo', 'demo.json'), 'utf8'));
+  const factsShown = await page.locator('#facts-panel').count();
+  check(factsShown === (demoJson.sections.facts ? 1 : 0), `report.html's facts panel follows the demo's facts section (${factsShown})`);
+  const absent = await page.locator('#affordances-panel, #plan-panel').count();
   check(absent === 0, 'panels of layers without data are hidden');
   await page.click('#tab-runs');
   const runs = await page.locator('#pane-runs .run-card').count();

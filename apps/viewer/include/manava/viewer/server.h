@@ -30,6 +30,10 @@ inline constexpr const char* kLoopbackHost = "127.0.0.1";
 /// bad escape) or 414 (too long).
 int checkTarget(std::string_view target, const ServerLimits& limits = {});
 
+/// Blocks SIGINT and SIGTERM in the calling thread and every thread it starts afterwards (worker
+/// pools of the libraries included), so that runUntilSignal() receives them. Call first thing.
+void blockStopSignals();
+
 class ViewServer {
  public:
   /// `assets`: URL path ("/", "/viewer.js", "/data/view.json") -> document.
@@ -45,8 +49,9 @@ class ViewServer {
   /// Thread-safe; run() returns soon after.
   void stop();
   /// Serves until SIGINT or SIGTERM arrives (or stop()), then returns. Blocks both signals in the
-  /// calling thread (call before other threads start) and waits for them on a helper thread, so no
-  /// work happens inside a signal handler. @returns the signal number, or 0 when stopped otherwise.
+  /// calling thread (every other thread must have them blocked too: blockStopSignals() before any
+  /// thread starts) and waits for them on a helper thread, so no work happens inside a signal
+  /// handler. @returns the signal number, or 0 when stopped otherwise.
   int runUntilSignal();
 
  private:
