@@ -9,6 +9,7 @@
 #include "manava/core/error.h"
 #include "manava/core/file_io.h"
 #include "manava/navigation/grid_map.h"
+#include "manava/navigation/rules.h"
 #include "manava/navigation/structure.h"
 #include "manava/perspective/perspective_engine.h"
 #include "manava/viewer/page.h"
@@ -44,6 +45,7 @@ nlohmann::json runViews(const ViewOptions& o, nlohmann::json& maps) {
           InputIssue{{file, 0, 0}, "--map", "the run's map YAML (this RUN.json names no \"map\")", "nothing"});
     }
     runs.push_back(viewer::runViewFromJson(run, file, map));  // refuses a non-run before the map loads
+    runs.back()["regions"] = viewer::regionsView(navigation::defaultRuleSet().proximity);
     if (!maps.contains(map)) maps[map] = mapViewOf(map);
   }
   return runs;
@@ -79,8 +81,9 @@ Runner setupView(CLI::App& sub) {
   sub.add_flag("--open", o->open, "open the page in the desktop's browser (xdg-open)");
   sub.add_option("--html", o->html, "write a self-contained page to this file instead of serving");
   return [o]() {
-    // Before any worker thread exists: a stop signal must reach runUntilSignal's sigwait.
-    if (o->html.empty()) viewer::ViewServer::blockStopSignals();
+    // Before the libraries start worker threads: a stop signal must reach the server's waiter,
+    // not end the process from a pool thread (it waits, pending, while the document is built).
+    if (o->html.empty()) viewer::blockStopSignals();
     const nlohmann::json view = viewDocument(*o);
     if (!o->html.empty()) {
       writeFileAtomic(o->html, viewer::selfContainedHtml(view, view["title"].get<std::string>()));

@@ -135,7 +135,7 @@ void ViewServer::run() {
 
 void ViewServer::stop() { impl_->http.stop(); }
 
-void ViewServer::blockStopSignals() {
+void blockStopSignals() {
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
