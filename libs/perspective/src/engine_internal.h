@@ -112,50 +112,26 @@ std::vector<VirtualState> enumerateStates(const world::Scene& scene, AgentId age
                                           const EffortHierarchy& hierarchy, const EffortCapLevels& caps,
                                           Aabb* swept = nullptr);
 
-/// Scratch buffers for the visibility fans (reused between calls: no allocation when warm).
+/// Scratch buffers of the see propagation (reused between calls: no allocation when warm).
 struct SeeScratch {
-  std::vector<int> through, hit;
-  std::vector<float> occl;
+  std::vector<float> light;   ///< [cell]: light a cell passes on (0..1), see visibility.cpp
+  std::vector<int> order[3];  ///< per axis: cell indices outward from the eye's
+  struct Axis {
+    int s;    ///< step away from the eye (-1, 0, +1)
+    float w;  ///< upwind weight |centre - eye| on this axis (0 on the eye's index)
+    bool in;  ///< whether the upwind neighbour lies in the grid
+  };
+  std::vector<Axis> axis_x;  ///< per entry of order[0]
+  Bitset seen;               ///< cells receiving enough light
 };
 
-/// The first entities a ray meets (nearest first, at most 8) with the ray parameter of each.
-struct RayRecord {
-  std::int32_t owner[8];
-  float t[8];
-  int n = 0;
-  void add(std::int32_t o, float tt) {
-    for (int k = 0; k < n; ++k)
-      if (owner[k] == o) return;
-    if (n < 8) {
-      owner[n] = o;
-      t[n] = tt;
-      ++n;
-    }
-  }
-  bool operator==(const RayRecord& r) const {
-    if (n != r.n) return false;
-    for (int k = 0; k < n; ++k)
-      if (owner[k] != r.owner[k] || t[k] != r.t[k]) return false;
-    return true;
-  }
-};
-
-/// One ray fan: the see-states sharing an eye point, every ray with the states whose field of
-/// view holds it, how far it sees (DDA steps up to and including its first hit) and what it
-/// meets; per state and cell the number of its rays that see the cell (saturating at 255). With
-/// these an object move re-marches only the rays crossing the changed cells.
+/// See-states sharing an eye point: one visibility propagation serves them all (it does not
+/// depend on where the head looks); each member keeps only the cells inside its field of view.
 struct SeeFan {
   std::vector<int> members;  ///< state indices
   Vec3 eye = Vec3::Zero();
-  std::vector<Vec3> dir;
-  std::vector<std::uint64_t> mask;
-  std::vector<std::uint32_t> vis_steps;
-  std::vector<RayRecord> rec;
-  std::vector<std::vector<std::uint8_t>> count;  ///< [member][cell]
-  std::vector<Mat3> R_MW;                        ///< [member]: world -> member eye frame
-  /// [member]: cells [first, second) outside which count is zero (whole z-layers of the grid), so
-  /// the next computation clears and reads only these.
-  std::vector<std::pair<std::size_t, std::size_t>> dirty;
+  std::vector<Mat3> R_MW;                       ///< [member]: world -> member eye frame
+  int lo[3] = {0, 0, 0}, hi[3] = {-1, -1, -1};  ///< cell index box of its view region
 };
 struct SeeFans {
   std::vector<SeeFan> fans;
@@ -175,17 +151,12 @@ struct SeeContext {
 /// fans; out is indexed by state.
 void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, const std::vector<int>& which,
                 std::vector<SeeResult>& out, SeeScratch& scratch, SeeFans& fans);
-/// Reference: one ray per cell per state, no reuse.
-void naiveSeeAll(const SeeContext& ctx, const std::vector<VirtualState>& states, const std::vector<int>& which,
-                 std::vector<SeeResult>& out);
-/// After cells inside `box` changed owner: re-marches the rays of every fan that cross the box and
-/// updates the results (result_of[state], null for none) of the states they belong to. Returns
-/// false when a fan cannot be updated in place (a saturated count): the caller recomputes the
-/// agent's see. `changed` receives the state indices whose results changed.
+/// After cells inside `box` changed owner: recomputes the see maps of every fan whose view region
+/// holds the box and writes the results (result_of[state], null for none). Returns false when the
+/// caller must recompute the agent's see itself. `changed` receives the state indices whose maps
+/// changed.
 bool updateSee(const SeeContext& ctx, const Aabb& box, SeeFans& fans, SeeScratch& scratch,
                const std::vector<SeeResult*>& result_of, std::vector<int>& changed);
-/// Recomputes the per-object results of one state of a fan from its ray records.
-void finishSeeMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, SeeResult& r, SeeScratch& scratch);
 
 /// Groups see-states sharing an eye point (greedy, in order): the fan-sharing rule of computeSee.
 std::vector<std::vector<int>> groupByEye(const std::vector<VirtualState>& states, const std::vector<int>& which,

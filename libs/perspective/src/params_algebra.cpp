@@ -12,14 +12,13 @@ std::vector<std::string> PerspectiveParams::validate() const {
     if (!(v > 0) || !std::isfinite(v)) bad.push_back(std::string(name) + " must be > 0");
   };
   pos(max_view_distance, "max_view_distance");
-  pos(ray_reference_distance, "ray_reference_distance");
   pos(lean_step_rad, "lean_step_rad");
   pos(turn_step_rad, "turn_step_rad");
   pos(reach_scale, "reach_scale");
   pos(displacement_step, "displacement_step");
   pos(floor_cell, "floor_cell");
   pos(grid.sample_fraction, "grid.sample_fraction");
-  if (ray_angle_step < 0) bad.push_back("ray_angle_step must be >= 0");
+  if (!(see_light_threshold > 0 && see_light_threshold <= 1)) bad.push_back("see_light_threshold must be in (0, 1]");
   if (grid.sample_fraction > 1.0) bad.push_back("grid.sample_fraction must be <= 1 (thin objects would be lost)");
   return bad;
 }

@@ -3,6 +3,7 @@
 // standing versions of each, skipping what the agent's kinematics cannot do.
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "engine_internal.h"
 #include "manava/world/kinematics.h"
@@ -120,6 +121,10 @@ std::vector<VirtualState> enumerateStates(const world::Scene& scene, AgentId id,
     return steps;
   };
 
+  // States share their sweeps (a turn serves every head action, both abilities and every level):
+  // each sweep and its shoulder points are computed once, keyed by (standing, turn, lean).
+  std::map<std::pair<int, int>, std::vector<Eigen::VectorXd>> turn_memo, lean_memo;
+  std::map<std::array<int, 3>, std::vector<std::vector<Vec3>>> shoulder_memo;
   for (const StateSpec& spec : hierarchy.states) {
     if (spec.level > caps.of(spec.ability)) continue;
     if (spec.standing && !q_stand) continue;
@@ -136,13 +141,20 @@ std::vector<VirtualState> enumerateStates(const world::Scene& scene, AgentId id,
     std::vector<Eigen::VectorXd> sweep{q};
     if (spec.torso != TorsoTurn::kCurrent) {
       const int dir = spec.torso == TorsoTurn::kLeft ? +1 : -1;
-      std::vector<Eigen::VectorXd> steps = turnSteps(q, dir);
+      const auto key = std::make_pair(int{spec.standing}, dir);
+      auto it = turn_memo.find(key);
+      if (it == turn_memo.end()) it = turn_memo.emplace(key, turnSteps(q, dir)).first;
+      const std::vector<Eigen::VectorXd>& steps = it->second;
       if (steps.empty()) continue;  // cannot turn at all: the state adds nothing
       q = steps.back();
       sweep = steps;
     }
+    const int turn_key = spec.torso == TorsoTurn::kCurrent ? 0 : spec.torso == TorsoTurn::kLeft ? 1 : -1;
     if (spec.lean) {
-      std::vector<Eigen::VectorXd> steps = leanSteps(q);
+      const auto key = std::make_pair(int{spec.standing}, turn_key);
+      auto it = lean_memo.find(key);
+      if (it == lean_memo.end()) it = lean_memo.emplace(key, leanSteps(q)).first;
+      const std::vector<Eigen::VectorXd>& steps = it->second;
       if (steps.empty()) continue;
       q = steps.back();
       sweep.insert(sweep.end(), steps.begin(), steps.end());
@@ -166,10 +178,17 @@ std::vector<VirtualState> enumerateStates(const world::Scene& scene, AgentId id,
       world::forwardKinematics(model.kinematics, agent.X_WB, q, sw.X_WL);
       vs.X_WE = sw.X_WL[static_cast<std::size_t>(sem.eye_link)] * sem.X_LE;
     } else {
-      for (const Eigen::VectorXd& s : sweep) {
-        world::forwardKinematics(model.kinematics, agent.X_WB, s, sw.X_WL);
-        vs.p_WS_steps.push_back(shoulders(model, sw.X_WL));
+      const std::array<int, 3> key{int{spec.standing}, turn_key, int{spec.lean}};
+      auto it = shoulder_memo.find(key);
+      if (it == shoulder_memo.end()) {
+        std::vector<std::vector<Vec3>> pts;
+        for (const Eigen::VectorXd& s : sweep) {
+          world::forwardKinematics(model.kinematics, agent.X_WB, s, sw.X_WL);
+          pts.push_back(shoulders(model, sw.X_WL));
+        }
+        it = shoulder_memo.emplace(key, std::move(pts)).first;
       }
+      vs.p_WS_steps = it->second;
     }
     vs.q = q;
     vs.lean_rad = lean_q >= 0 ? q[lean_q] - q_cur[lean_q] : 0.0;

@@ -22,16 +22,13 @@ struct PerspectiveParams {
   /// Rays from the eye stop after this distance: the sampling screen of §4.3.1.1 at 3.0 m
   /// (original_code_parameters.md §4).
   double max_view_distance = 3.0;
-  /// Angular spacing of the eye rays (rad). 0 = cell / ray_reference_distance, so neighbouring
-  /// rays are one cell apart at that distance (the thesis samples its screen at cell size).
-  double ray_angle_step = 0.0;
-  /// m, see ray_angle_step. 2 m gives 0.025 rad at 5 cm: about 70 x 52 rays for a 100° x 75°
-  /// field of view (the thesis code's 40 x 40 screen, original_code_parameters.md §4, is 1.25 m:
-  /// its rays leave a quarter of the visible cells at 1.5–2 m unseen, issue 9). Rays then land one
-  /// cell apart up to 2 m; the place map still misses cells between rays farther out.
-  double ray_reference_distance = 2.0;
-  /// See-states whose eye points lie closer than this share one ray fan (gaze only changes which
-  /// rays belong to which state's field of view).
+  /// Light (0..1) a cell must receive to count as seen in the place maps: visibility is propagated
+  /// outward from the eye cell by cell (visibility.cpp); 0.5 would put the shadow edge on the
+  /// voxels' silhouette, but voxels over-cover the shapes by up to a cell, so a lower value brings
+  /// the edge back towards the shapes' (0.3: best agreement with the exact reference, issue 9).
+  double see_light_threshold = 0.3;
+  /// See-states whose eye points lie closer than this share one visibility propagation (gaze only
+  /// changes which cells fall in each state's field of view).
   double eye_share_distance = 1e-4;
   /// Torso lean step: 5° (thesis §4.5.1); lean stops at upper-torso collision or the joint limit.
   double lean_step_rad = deg2rad(5.0);
