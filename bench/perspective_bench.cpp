@@ -30,6 +30,16 @@ void BM_AllMaps(benchmark::State& st) {
 }
 BENCHMARK(BM_AllMaps)->Unit(benchmark::kMillisecond);
 
+// Cold: a fresh engine each time (grid, states, stencils, buffers), its first computation.
+void BM_AllMapsCold(benchmark::State& st) {
+  for (auto _ : st) {
+    PerspectiveEngine e(scene());
+    e.computeAll();
+    benchmark::DoNotOptimize(e.agents().size());
+  }
+}
+BENCHMARK(BM_AllMapsCold)->Unit(benchmark::kMillisecond);
+
 void BM_ObjectMoved(benchmark::State& st) {
   manava::world::Scene& s = scene();
   PerspectiveEngine e(s);

@@ -121,8 +121,8 @@ struct SeeScratch {
     float w;  ///< upwind weight |centre - eye| on this axis (0 on the eye's index)
     bool in;  ///< whether the upwind neighbour lies in the grid
   };
-  std::vector<Axis> axis_x;  ///< per entry of order[0]
-  Bitset seen;               ///< cells receiving enough light
+  std::vector<float> wx, ones;  ///< per x index: upwind weight; 1 (light from outside the grid)
+  Bitset seen;                  ///< cells receiving enough light
 };
 
 /// See-states sharing an eye point: one visibility propagation serves them all (it does not

@@ -128,31 +128,40 @@ void propagate(const WorkspaceGrid& grid, const Vec3& eye, const int lo[3], cons
     const double d = std::abs(ws.min[a] + (i + 0.5) * c - eye[a]);
     return Axis{s, s ? static_cast<float>(d) : 0.0f, s != 0 && i - s >= 0 && i - s < dims[static_cast<std::size_t>(a)]};
   };
-  std::vector<Axis>& ax_x = sc.axis_x;
-  ax_x.clear();
-  for (int i : sc.order[0]) ax_x.push_back(axis(0, i));
+  // Per x index the upwind weight (0 on the eye's index); rows of ones stand for the light
+  // entering from outside the grid.
+  const int lo0 = lo[0], hi0 = hi[0], e0 = e[0];
+  sc.wx.assign(static_cast<std::size_t>(dims[0]), 0.0f);
+  sc.ones.assign(static_cast<std::size_t>(dims[0]), 1.0f);
+  for (int i = lo0; i <= hi0; ++i) sc.wx[static_cast<std::size_t>(i)] = axis(0, i).w;
+  const float* wx = sc.wx.data();
   for (int k : sc.order[2]) {
     const Axis az = axis(2, k);
     for (int j : sc.order[1]) {
       const Axis ay = axis(1, j);
       const std::ptrdiff_t row = j * nx + k * nxy;
-      const float gy_out = 1.0f, gz_out = 1.0f;
-      for (std::size_t q = 0; q < sc.order[0].size(); ++q) {
-        const int i = sc.order[0][q];
-        const Axis& axx = ax_x[q];
-        const std::ptrdiff_t idx = row + i;
-        const float wsum = axx.w + ay.w + az.w;
-        float l = 1.0f;
-        if (wsum > 0) {
-          const float gx = axx.s ? (axx.in ? light[idx - axx.s] : 1.0f) : 0.0f;
-          const float gy = ay.s ? (ay.in ? light[idx - ay.s * nx] : gy_out) : 0.0f;
-          const float gz = az.s ? (az.in ? light[idx - az.s * nxy] : gz_out) : 0.0f;
-          l = (axx.w * gx + ay.w * gy + az.w * gz) / wsum;
-        }
-        if (l >= threshold) sw[static_cast<std::size_t>(idx) >> 6] |= Bitset::Word{1} << (idx & 63);
+      const float* ly = ay.s && ay.in ? light + row - ay.s * nx : sc.ones.data();
+      const float* lz = az.s && az.in ? light + row - az.s * nxy : sc.ones.data();
+      const float wy = ay.w, wz = az.w;
+      // One cell from the light `gx` its x neighbour towards the eye passes on; returns what it
+      // passes on itself. Along a row this is the only dependency (the y and z neighbours' rows
+      // come earlier), so the division stays off the chain.
+      const auto cell = [&](int i, float gx) {
+        const float wsum = wx[i] + wy + wz;
+        const float l = wsum > 0 ? (wx[i] * gx + wy * ly[i] + wz * lz[i]) / wsum : 1.0f;
+        const auto idx = static_cast<std::size_t>(row + i);
+        sw[idx >> 6] |= Bitset::Word{l >= threshold} << (idx & 63);
         const T o = own[idx];
-        light[idx] = (o == free_c || o == self_c) ? l : 0.0f;
-      }
+        const float g = (o == free_c || o == self_c) ? l : 0.0f;
+        light[idx] = g;
+        return g;
+      };
+      if (e0 >= lo0 && e0 <= hi0) cell(e0, 0.0f);
+      const int a0 = std::max(lo0, e0 + 1), d0 = std::min(hi0, e0 - 1);
+      float g = a0 - 1 >= 0 ? light[row + a0 - 1] : 1.0f;
+      for (int i = a0; i <= hi0; ++i) g = cell(i, g);
+      g = d0 + 1 < dims[0] ? light[row + d0 + 1] : 1.0f;
+      for (int i = d0; i >= lo0; --i) g = cell(i, g);
     }
   }
 }
@@ -184,6 +193,7 @@ void classifyMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, con
   const Mat3& R = fan.R_MW[k];
   const Vec3 step_M = R.col(0) * grid.cell();
   const Vec3 step_W = Vec3::UnitX() * grid.cell();
+  const double k_v = tan_v / std::cos(half_h) * (1 + 1e-9);
   for (int kz = lo[2]; kz <= hi[2]; ++kz)
     for (int j = lo[1]; j <= hi[1]; ++j) {
       const std::size_t row = grid.index(lo[0], j, kz);
@@ -207,7 +217,18 @@ void classifyMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, con
       if (half_h < 0.5 * kPi - 1e-6) {
         halfPlane(tan_h * v_M.x() - v_M.y(), tan_h * step_M.x() - step_M.y());
         halfPlane(tan_h * v_M.x() + v_M.y(), tan_h * step_M.x() + step_M.y());
+        // Inside that wedge hypot(x, y) <= x / cos(half_h): |z| <= k x is necessary.
+        if (half_v < 0.5 * kPi - 1e-6) {
+          halfPlane(k_v * v_M.x() - v_M.z(), k_v * step_M.x() - step_M.z());
+          halfPlane(k_v * v_M.x() + v_M.z(), k_v * step_M.x() + step_M.z());
+        }
       }
+      // The view sphere: (x + t c)^2 <= max_d^2 - y^2 - z^2 along the row.
+      const double r2 = max_d2 - v_W.y() * v_W.y() - v_W.z() * v_W.z();
+      if (r2 < 0) continue;
+      const double c = grid.cell(), rr = std::sqrt(r2);
+      t0 = std::max(t0, std::floor((-rr - v_W.x()) / c) - 1);
+      t1 = std::min(t1, std::ceil((rr - v_W.x()) / c) + 1);
       if (t0 > t1) continue;
       v_W += step_W * t0;
       v_M += step_M * t0;
