@@ -5,9 +5,8 @@ grid:
   sample_fraction: 0.5               # shape sampling step / cell; 0.5 keeps 3 cm thin objects (spec §3)
   support_normal_tolerance_deg: 5    # facets this close to horizontal are supports (§3.1)
 max_view_distance_m: 3.0             # eye rays stop here: the 3 m sampling screen (§4.3.1.1)
-ray_angle_step_deg: 0                # 0: cell / ray_reference_distance_m
-ray_reference_distance_m: 1.25       # neighbouring rays one cell apart at this distance
-eye_share_distance_m: 0.0001         # see-states with eyes this close share one ray fan
+see_light_threshold: 0.3             # light a cell must receive to count as seen (docs/perspective.md step 3)
+eye_share_distance_m: 0.0001         # see-states with eyes this close share one visibility pass
 lean_step_deg: 5                     # torso lean step (§4.5.1)
 turn_step_deg: 5                     # torso turn step (ambiguity §7.9)
 straight_head_tilt_deg: 30           # "head straight" looks 30° down (original code §6.1)

@@ -26,7 +26,7 @@ struct GridParams {
 
   template <class Self, class V>
   static void fields(Self& p, V&& v) {
-    v("sample_fraction", p.sample_fraction, params::range(0, 1, true));  // > 1 would lose thin objects
+    v("sample_fraction", p.sample_fraction, params::between(0.05, 1));  // > 1 loses thin objects; tiny: unbounded work
     v("support_normal_tolerance_deg", p.support_normal_tolerance_rad, params::degrees(params::between(0, 45)));
   }
 };
