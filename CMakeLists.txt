@@ -17,6 +17,17 @@ endif()
 
 option(MANAVA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MANAVA_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+# Robustness builds (scripts/fuzz.sh, scripts/test-asan.sh): sanitizers on every target, and the
+# libFuzzer targets of fuzz/ (clang).
+set(MANAVA_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+option(MANAVA_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(MANAVA_SANITIZE)
+  add_compile_options(-fsanitize=${MANAVA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${MANAVA_SANITIZE})
+endif()
+if(MANAVA_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -54,6 +65,9 @@ foreach(layer core world perspective situation affordance manipulation navigatio
   endif()
 endforeach()
 add_subdirectory(apps/manava)
+if(MANAVA_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 manava_write_build_paths()
 if(MANAVA_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

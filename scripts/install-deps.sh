@@ -8,6 +8,7 @@ pkgs=(
   libqhull-dev libassimp-dev libembree-dev libtbb-dev libyaml-cpp-dev nlohmann-json3-dev
   libcli11-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   libompl-dev libnlopt-cxx-dev libcpp-httplib-dev
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${pkgs[@]}"; do

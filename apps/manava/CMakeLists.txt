@@ -27,3 +27,7 @@ manava_test(cli_test SOURCES test/cli_test.cpp DEPS manava::core nlohmann_json::
 if(TARGET cli_test)
   add_dependencies(cli_test manava)
 endif()
+manava_test(bad_input_test SOURCES test/bad_input_test.cpp DEPS manava::core nlohmann_json::nlohmann_json LABELS unit)
+if(TARGET bad_input_test)
+  add_dependencies(bad_input_test manava)
+endif()

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_registry.h"
+#include "cli_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/navigation/scenarios.h"
 
@@ -13,7 +14,9 @@ MANAVA_BENCH_TARGET("navigation", "planners x scenarios x social metrics (script
                       auto pairs = std::make_shared<int>(2);
                       auto extended = std::make_shared<bool>(false);
                       sub.add_flag("--json", *json, "print JSON runs[] with planner, scenario, metrics");
-                      sub.add_option("--pairs", *pairs, "robot start/goal pairs per replay map");
+                      sub.add_option("--pairs", *pairs, "robot start/goal pairs per replay map")
+                          ->check(manava::cli::integerIn(0, 100))
+                          ->capture_default_str();
                       sub.add_flag("--extended", *extended,
                                    "also run the 60 extended UCY replays (set replay_extended; a few minutes)");
                       return [json, pairs, extended] {

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "bench_registry.h"
+#include "cli_checks.h"
 #include "manava/perspective/benchmark.h"
 
 MANAVA_BENCH_TARGET(
@@ -12,7 +13,9 @@ MANAVA_BENCH_TARGET(
       auto scene = std::make_shared<std::string>();
       auto no_scaling = std::make_shared<bool>(false);
       sub.add_flag("--json", *json, "print JSON (grid_ms, maps_ms, object_moved_ms, naive_maps_ms, ratio, scaling[])");
-      sub.add_option("--repeats", *repeats, "best-of repeats per timing");
+      sub.add_option("--repeats", *repeats, "best-of repeats per timing")
+          ->check(manava::cli::integerIn(1, 1000))
+          ->capture_default_str();
       sub.add_option("--scene", *scene, "scene file (default: the default scene)");
       sub.add_flag("--no-scaling", *no_scaling, "skip the cell x agents scaling table");
       return [=] {

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "cli_json.h"
 #include "command.h"
 #include "demo_registry.h"
+#include "manava/core/file_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/core/version.h"
 #include "manava/world/scene_loader.h"
@@ -32,11 +34,17 @@ Runner setupDemo(CLI::App& sub) {
   sub.add_option("--scene", *scene_file, "scene to run on (default: the bundled two-humans-and-PR2 table)");
   auto as_json = std::make_shared<bool>(false);
   sub.add_flag("--json", *as_json, "print demo.json to stdout instead of the text report");
-  return [out, scene_file, as_json]() {
+  auto no_timings = std::make_shared<bool>(false);
+  addNoTimingsFlag(sub, *no_timings);
+  sub.footer("Example: manava demo --out build/demo");
+  return [out, scene_file, as_json, no_timings]() {
+    checkOutputDir(*out, "--out");  // before any work: a bad target must not cost a whole run
     const world::Scene scene = world::loadScene(*scene_file);
     auto sections = demoSections();
     std::stable_sort(sections.begin(), sections.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
-    nlohmann::json json{{"version", kVersion}, {"scene_file", *scene_file}, {"sections", nlohmann::json::object()}};
+    nlohmann::json json = jsonDocument("demo");
+    json["scene_file"] = *scene_file;
+    json["sections"] = nlohmann::json::object();
     std::string report = "# manava demo\n\nScene file: `" + *scene_file + "`\n";
     const DemoContext ctx{scene, *out};
     for (const auto& spec : sections) {
@@ -48,6 +56,8 @@ Runner setupDemo(CLI::App& sub) {
       report += "\n## " + s.title + "\n\n```\n" + s.text + "```\n";
       json["sections"][spec.key] = std::move(s.json);
     }
+    tidyNumbers(json);
+    if (*no_timings) stripTimings(json);
     // Written only after every section succeeded: a failing run leaves no partial output.
     writeFileAtomic(std::filesystem::path(*out) / "demo.json", json.dump(2) + "\n");
     writeFileAtomic(std::filesystem::path(*out) / "report.md", report);

@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cli_checks.h"
 #include "command.h"
 #include "manava/core/error.h"
+#include "manava/core/file_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/guide/guide_run.h"
 #include "manava/navigation/grid_map.h"
@@ -38,14 +40,19 @@ Runner setupGuide(CLI::App& sub) {
   sub.add_option("--to", o->to, "goal X,Y (m, map frame)")->required();
   sub.add_option("--person", o->person, "guided person: a behaviour name or a track CSV (frame,time_s,ped_id,x_m,y_m)")
       ->required();
-  sub.add_option("--seed", o->seed, "seed (behaviour variations, simulator)");
+  sub.add_option("--seed", o->seed, "seed (behaviour variations, simulator)")
+      ->check(seedValue())
+      ->capture_default_str();
   sub.add_flag("--stochastic", o->stochastic, "draw the behaviour's durations and offsets from the seed");
   sub.add_option("--controller", o->controller, "guide | wait_and_move | follow_person (baselines)");
   sub.add_option("--params", o->params, "guide parameters YAML (default data/guide/guide.yaml)");
-  sub.add_option("--max-time", o->max_time, "simulated seconds at most");
+  sub.add_option("--max-time", o->max_time, "simulated seconds at most")
+      ->check(finiteAbove(0.0, 3600.0))
+      ->capture_default_str();
   sub.add_option("--svg", o->svg, "write an SVG of the run");
   sub.add_flag("--json", o->json, "print the full run as JSON");
   return [o]() {
+    if (!o->svg.empty()) checkOutputFile(o->svg, "--svg");
     const auto kind = guide::controllerKindFromString(o->controller);
     if (!kind) {
       throw InputError(

@@ -2,8 +2,10 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.h"
 #include "command.h"
 #include "manava/core/error.h"
+#include "manava/core/file_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/navigation/behaviours.h"
 #include "manava/navigation/controllers.h"
@@ -52,18 +54,26 @@ MANAVA_COMMAND(
       sub.add_option("--from", o->from, "start X,Y[,THETA] (m, rad)")->required();
       sub.add_option("--to", o->to, "goal X,Y (m)")->required();
       sub.add_option("--humans", o->humans, "tracks CSV frame,time_s,ped_id,x_m,y_m");
-      sub.add_option("--humans-offset", o->offset, "X,Y added to the tracks (m)");
-      sub.add_option("--humans-rotation", o->rotation_deg, "rotation of the tracks (deg)");
-      sub.add_option("--humans-time", o->time_offset, "track time that becomes t = 0 (s)");
+      CLI::Option* humans = sub.get_option("--humans");
+      sub.add_option("--humans-offset", o->offset, "X,Y added to the tracks (m)")->needs(humans);
+      sub.add_option("--humans-rotation", o->rotation_deg, "rotation of the tracks (deg)")
+          ->check(manava::cli::finiteIn(-3600.0, 3600.0))
+          ->needs(humans);
+      sub.add_option("--humans-time", o->time_offset, "track time that becomes t = 0 (s)")
+          ->check(manava::cli::finiteIn(-1e9, 1e9))
+          ->needs(humans);
       sub.add_option("--planner", o->planner, "social|shortest|voronoi|reactive")
           ->check(CLI::IsMember({"social", "shortest", "voronoi", "reactive"}));
       sub.add_option("--rules", o->rules, "rule-set YAML (default data/navigation/rules.yaml)");
       sub.add_option("--svg", o->svg, "write an SVG picture");
-      sub.add_option("--max-time", o->max_time, "simulated seconds");
-      sub.add_option("--seed", o->seed, "random seed");
+      sub.add_option("--max-time", o->max_time, "simulated seconds")
+          ->check(manava::cli::finiteAbove(0.0, 3600.0))
+          ->capture_default_str();
+      sub.add_option("--seed", o->seed, "random seed")->check(manava::cli::seedValue())->capture_default_str();
       sub.add_flag("--json", o->json, "print JSON");
       return [o] {
         using namespace manava::navigation;
+        if (!o->svg.empty()) manava::checkOutputFile(o->svg, "--svg");
         const RuleSet rules = o->rules.empty() ? defaultRuleSet() : loadRuleSet(o->rules);
         Scenario s;
         s.name = "navigate";

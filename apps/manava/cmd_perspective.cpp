@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "command.h"
+#include "manava/core/file_checks.h"
+#include "manava/core/file_io.h"
 #include "manava/perspective/perspective_engine.h"
 #include "manava/perspective/report.h"
 #include "manava/world/scene_loader.h"
@@ -20,6 +22,7 @@ Runner setupPerspective(CLI::App& sub) {
   sub.add_flag("--json", *json, "JSON output (stable keys, docs/perspective.md)");
   sub.add_option("--export", *export_dir, "write the Mightability Maps as PLY point clouds into DIR");
   return [=]() {
+    if (!export_dir->empty()) checkOutputDir(*export_dir, "--export");
     const world::Scene scene = world::loadScene(*file);
     perspective::ReportRequest req;
     if (!agent->empty()) {

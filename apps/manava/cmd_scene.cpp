@@ -1,6 +1,7 @@
 // `manava scene check FILE` and `manava scene show FILE [--json]`.
 #include <cstdio>
 
+#include "cli_json.h"
 #include "command.h"
 #include "manava/world/scene_loader.h"
 #include "manava/world/scene_report.h"
@@ -16,11 +17,13 @@ Runner setupScene(CLI::App& sub) {
 
   CLI::App* check = sub.add_subcommand("check", "Validate a scene file and summarise it (exit 2 on bad input)");
   check->add_option("FILE", *file, "scene YAML")->required();
+  check->footer("Example: manava scene check data/scenes/table-two-humans-pr2.yaml --json");
   check->add_flag("--json", *json, "print the summary as JSON");
   check->callback([mode] { *mode = "check"; });
 
   CLI::App* show = sub.add_subcommand("show", "Print entities with resolved poses, bounds and agent frames");
   show->add_option("FILE", *file, "scene YAML")->required();
+  show->footer("Example: manava scene show data/scenes/table-two-humans-pr2.yaml");
   show->add_flag("--json", *json, "JSON output (stable keys, docs/scene-format.md)");
   show->callback([mode] { *mode = "show"; });
 
@@ -29,13 +32,16 @@ Runner setupScene(CLI::App& sub) {
     if (*mode == "check") {
       if (*json) {
         auto j = world::sceneToJson(scene);
-        nlohmann::json s{{"ok", true},
-                         {"name", j["name"]},
-                         {"workspace", j["workspace"]},
-                         {"entities", scene.entities().size()},
-                         {"agents", nlohmann::json::array()}};
+        nlohmann::json s = jsonDocument("scene-check");
+        s["ok"] = true;
+        s["name"] = j["name"];
+        s["file"] = *file;
+        s["workspace"] = j["workspace"];
+        s["entity_count"] = scene.entities().size();
+        s["agents"] = nlohmann::json::array();
         for (const auto& a : j["agents"])
           s["agents"].push_back({{"id", a["id"]}, {"dof", a["dof"]}, {"model", a["model"]}});
+        tidyNumbers(s);
         std::printf("%s\n", s.dump(2).c_str());
       } else {
         std::printf("ok: %s", world::sceneSummary(scene).c_str());
@@ -43,7 +49,11 @@ Runner setupScene(CLI::App& sub) {
       return 0;
     }
     if (*json) {
-      std::printf("%s\n", world::sceneToJson(scene).dump(2).c_str());
+      nlohmann::json j = jsonDocument("scene");
+      j.update(world::sceneToJson(scene));
+      j["file"] = *file;
+      tidyNumbers(j);
+      std::printf("%s\n", j.dump(2).c_str());
       return 0;
     }
     std::printf("%s", world::sceneSummary(scene).c_str());

@@ -3,5 +3,5 @@ manava_library(core
   PUBLIC_DEPS Eigen3::Eigen yaml-cpp)
 
 manava_test(core_test
-  SOURCES test/bitset_test.cpp test/status_test.cpp test/yaml_input_test.cpp test/math_test.cpp
+  SOURCES test/bitset_test.cpp test/status_test.cpp test/yaml_input_test.cpp test/math_test.cpp test/file_io_test.cpp
   DEPS manava::core)

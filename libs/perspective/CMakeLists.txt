@@ -6,7 +6,7 @@ manava_library(perspective
   PRIVATE_DEPS fmt::fmt)
 
 manava_test(perspective_test
-  SOURCES test/grid_test.cpp test/effort_test.cpp test/engine_test.cpp
+  SOURCES test/grid_test.cpp test/effort_test.cpp test/engine_test.cpp test/huge_object_test.cpp
   DEPS manava::perspective)
 manava_test(perspective_scenario_test
   SOURCES test/scenario_test.cpp

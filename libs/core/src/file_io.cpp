@@ -1,58 +1,205 @@
 #include "manava/core/file_io.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <cstring>
 #include <stdexcept>
 #include <system_error>
 
 #include "manava/core/error.h"
+#include "manava/core/file_checks.h"
 #include "manava_build_paths.h"  // MANAVA_DATA_DIR and friends (generated)
 
 namespace manava {
 
-std::string readTextFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(InputIssue{{path.string(), 0, 0}, "", "a readable file", "cannot open it"});
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string kindOf(const struct stat& st) {
+  if (S_ISREG(st.st_mode)) return "a regular file";
+  if (S_ISDIR(st.st_mode)) return "a directory";
+  if (S_ISCHR(st.st_mode)) return "a character device";
+  if (S_ISBLK(st.st_mode)) return "a block device";
+  if (S_ISFIFO(st.st_mode)) return "a pipe";
+  if (S_ISSOCK(st.st_mode)) return "a socket";
+  return "a special file";
 }
 
-void writeFileAtomic(const std::filesystem::path& path, const std::string& content) {
+[[noreturn]] void refuseInput(const fs::path& path, const std::string& got) {
+  throw InputError(InputIssue{{path.string(), 0, 0}, "", "a readable file", got});
+}
+
+[[noreturn]] void refuseOutput(const fs::path& path, const std::string& option, const std::string& expected,
+                               const std::string& got) {
+  throw InputError(InputIssue{{"command line", 0, 0}, option, expected, "'" + path.string() + "' (" + got + ")"});
+}
+
+/// Whether the process may create files in `dir` (an existing directory). access() is not enough:
+/// root passes every permission check, yet /proc or a read-only mount refuse files, so a probe
+/// file is created and removed at once.
+bool canCreateIn(const fs::path& dir) {
+  const fs::path probe = dir / (".manava-probe-" + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) return errno == EEXIST;
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return true;
+}
+
+/// Writes all of `content` to `fd`; false on any short or failed write.
+bool writeAll(int fd, const std::string& content) {
+  const char* p = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+[[noreturn]] void writeFailed(const fs::path& path, int err) {
+  throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(err));
+}
+
+}  // namespace
+
+std::string describeFileKind(const fs::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) return "no such file";
+    if (errno == ENOTDIR) return "no such file (a parent is not a directory)";
+    return std::strerror(errno);
+  }
+  return kindOf(st);
+}
+
+std::string readTextFile(const fs::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) refuseInput(path, describeFileKind(path));
+  // Regular files and pipes (`<(cmd)`) are read; a directory or a device (/dev/zero) would give
+  // nothing or never end.
+  if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) refuseInput(path, kindOf(st));
+  if (S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) > kMaxInputFileBytes) {
+    refuseInput(path, "a file of " + std::to_string(st.st_size) + " bytes (at most " +
+                          std::to_string(kMaxInputFileBytes) + " are read)");
+  }
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) refuseInput(path, std::string("cannot open it (") + std::strerror(errno) + ")");
+  std::string out;
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      refuseInput(path, std::string("a read error (") + std::strerror(err) + ")");
+    }
+    if (n == 0) break;
+    out.append(buf, static_cast<std::size_t>(n));
+    if (out.size() > kMaxInputFileBytes) {
+      ::close(fd);
+      refuseInput(path, "more than " + std::to_string(kMaxInputFileBytes) + " bytes");
+    }
+  }
+  ::close(fd);
+  return out;
+}
+
+void checkOutputFile(const fs::path& path, const std::string& option) {
+  if (path.empty()) refuseOutput(path, option, "a file name", "empty");
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) refuseOutput(path, option, "a file to write", "a directory");
+    if (!S_ISREG(st.st_mode)) {
+      // A device or pipe is written directly; it must accept writing.
+      if (::access(path.c_str(), W_OK) != 0) refuseOutput(path, option, "a writable file", kindOf(st) + ", read-only");
+      return;
+    }
+  }
+  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  struct stat pst {};
+  if (::stat(parent.c_str(), &pst) != 0)
+    refuseOutput(path, option, "a file in an existing directory", "its directory does not exist");
+  if (!S_ISDIR(pst.st_mode))
+    refuseOutput(path, option, "a file in an existing directory", "'" + parent.string() + "' is " + kindOf(pst));
+  if (!canCreateIn(parent))
+    refuseOutput(path, option, "a file in a writable directory", "'" + parent.string() + "' refuses new files");
+}
+
+void checkOutputDir(const fs::path& dir, const std::string& option) {
+  if (dir.empty()) refuseOutput(dir, option, "a directory name", "empty");
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) == 0) {
+    if (!S_ISDIR(st.st_mode)) refuseOutput(dir, option, "a directory", kindOf(st));
+    if (!canCreateIn(dir)) refuseOutput(dir, option, "a writable directory", "it refuses new files");
+    return;
+  }
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  struct stat pst {};
+  if (::stat(parent.c_str(), &pst) != 0 || !S_ISDIR(pst.st_mode))
+    refuseOutput(dir, option, "a directory whose parent exists", "no directory '" + parent.string() + "'");
+  if (!canCreateIn(parent))
+    refuseOutput(dir, option, "a directory that can be created", "'" + parent.string() + "' refuses new files");
+}
+
+void writeFileAtomic(const fs::path& path, const std::string& content) {
+  struct stat st {};
+  const bool exists = ::stat(path.c_str(), &st) == 0;
+  if (exists && S_ISDIR(st.st_mode)) throw std::runtime_error("cannot write " + path.string() + ": a directory");
+  if (exists && !S_ISREG(st.st_mode)) {
+    // Never rename onto a device or pipe: that would replace /dev/null with a regular file.
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) writeFailed(path, errno);
+    const bool ok = writeAll(fd, content);
+    const int err = errno;
+    if (::close(fd) != 0 || !ok) writeFailed(path, ok ? errno : err);
+    return;
+  }
   std::error_code ec;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) writeFailed(tmp, errno);
+  const bool ok = writeAll(fd, content);
+  const int err = errno;
+  if (::close(fd) != 0 || !ok) {
+    const int e = ok ? errno : err;
+    ::unlink(tmp.c_str());
+    writeFailed(path, e);
   }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot rename to " + path.string());
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    writeFailed(path, e);
   }
 }
 
-std::filesystem::path dataDir() {
+bool flushStdout() { return std::fflush(stdout) == 0 && !std::ferror(stdout); }
+
+fs::path dataDir() {
   if (const char* env = std::getenv("MANAVA_DATA"); env && *env) return env;
   return MANAVA_DATA_DIR;
 }
 
-std::filesystem::path sharedDataDir() {
-  std::filesystem::path p;
+fs::path sharedDataDir() {
+  fs::path p;
   if (const char* env = std::getenv("MANAVA_SHARED"); env && *env) {
     p = env;
   } else {
-    p = std::filesystem::path(MANAVA_SHARED_DIR) / "data";
+    p = fs::path(MANAVA_SHARED_DIR) / "data";
   }
   std::error_code ec;
-  return std::filesystem::is_directory(p, ec) ? p : std::filesystem::path{};
+  return fs::is_directory(p, ec) ? p : fs::path{};
 }
 
 }  // namespace manava

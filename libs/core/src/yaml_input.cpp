@@ -1,6 +1,8 @@
 #include "manava/core/yaml_input.h"
 
 #include <cmath>
+#include <cstdio>
+#include <set>
 
 #include "manava/core/file_io.h"
 
@@ -44,7 +46,23 @@ std::string YamlValue::describe() const {
   if (!node_ || node_.IsNull()) return "nothing";
   if (node_.IsMap()) return "a mapping";
   if (node_.IsSequence()) return "a list of " + std::to_string(node_.size());
-  return "'" + node_.Scalar() + "'";
+  // Quoted as a user would type it: control characters escaped, long text shortened.
+  std::string out;
+  for (const char c : node_.Scalar()) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\x%02x", u);
+      out += esc;
+    } else {
+      out += c;
+    }
+    if (out.size() > 80) {
+      out += "...";
+      break;
+    }
+  }
+  return "'" + out + "'";
 }
 
 YamlValue YamlValue::at(std::string_view key) const {
@@ -105,7 +123,15 @@ void YamlValue::allowOnly(std::initializer_list<std::string_view> allowed) const
 
 std::string YamlValue::asString() const {
   if (!node_.IsScalar()) fail("a string", describe());
-  return node_.Scalar();
+  const std::string& s = node_.Scalar();
+  // Control characters (a NUL from "\0", an escape sequence) would corrupt ids, messages and the
+  // terminal; tabs and line breaks are text.
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\t' && c != '\n' && c != '\r') || u == 0x7f)
+      fail("a string without control characters", "a string with character code " + std::to_string(u));
+  }
+  return s;
 }
 
 bool YamlValue::asBool() const {
@@ -169,13 +195,114 @@ std::string YamlValue::asEnum(std::initializer_list<std::string_view> choices) c
   fail("one of " + joinKeys(choices), describe());
 }
 
+namespace {
+
+/// Deepest nesting of mappings and lists accepted in an input document.
+constexpr int kMaxYamlDepth = 64;
+/// Most nodes of one document (aliases count each time they are used).
+constexpr std::size_t kMaxYamlNodes = 2'000'000;
+
+[[noreturn]] void refuseDocument(const std::string& name, int line, int column, const std::string& expected,
+                                 const std::string& got) {
+  throw InputError(InputIssue{{name, line, column}, "", expected, got});
+}
+
+/// Flow nesting (`[[[[...`) is counted before yaml-cpp sees the text: its recursive parser spends
+/// seconds and hundreds of megabytes on a deeply nested document before it fails.
+void checkFlowDepth(const std::string& text, const std::string& name) {
+  int depth = 0, line = 1, column = 0;
+  char quote = 0;
+  bool comment = false;
+  char prev = '\n';
+  for (const char c : text) {
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      comment = false;
+      if (quote == 0) prev = c;
+      continue;
+    }
+    if (comment) continue;
+    if (quote != 0) {
+      if (c == quote && !(quote == '"' && prev == '\\')) quote = 0;
+      prev = (prev == '\\' && c == '\\') ? ' ' : c;
+      continue;
+    }
+    if (c == '#' && (prev == ' ' || prev == '\t' || prev == '\n')) {
+      comment = true;
+    } else if ((c == '"' || c == '\'') && (prev == ' ' || prev == '\t' || prev == '\n' || prev == '[' || prev == '{' ||
+                                           prev == ',' || prev == ':' || prev == '-')) {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxYamlDepth)
+        refuseDocument(name, line, column, "YAML nested at most " + std::to_string(kMaxYamlDepth) + " levels deep",
+                       "deeper nesting");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+    prev = c;
+  }
+}
+
+/// Walks the parsed tree once: depth, size (aliases can repeat a subtree exponentially) and
+/// duplicate mapping keys, which yaml-cpp keeps silently (the first would win).
+class DocumentChecker {
+ public:
+  explicit DocumentChecker(const std::string& name) : name_(name) {}
+
+  void check(const YAML::Node& node, int depth) {
+    if (++visited_ > kMaxYamlNodes) {
+      const YAML::Mark m = node.Mark();
+      refuseDocument(name_, m.line + 1, m.column + 1,
+                     "a YAML document of at most " + std::to_string(kMaxYamlNodes) + " nodes (aliases included)",
+                     "more");
+    }
+    if (depth > kMaxYamlDepth) {
+      const YAML::Mark m = node.Mark();
+      refuseDocument(name_, m.line + 1, m.column + 1,
+                     "YAML nested at most " + std::to_string(kMaxYamlDepth) + " levels deep", "deeper nesting");
+    }
+    if (node.IsSequence()) {
+      for (const auto& child : node) check(child, depth + 1);
+    } else if (node.IsMap()) {
+      std::set<std::string> keys;
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        if (it->first.IsScalar() && !keys.insert(it->first.Scalar()).second) {
+          const YAML::Mark m = it->first.Mark();
+          throw InputError(InputIssue{
+              {name_, m.line + 1, m.column + 1}, it->first.Scalar(), "each key once per mapping", "a duplicate key"});
+        }
+        check(it->first, depth + 1);
+        check(it->second, depth + 1);
+      }
+    }
+  }
+
+ private:
+  const std::string& name_;
+  std::size_t visited_ = 0;
+};
+
+}  // namespace
+
 YamlValue parseYamlString(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
+  checkFlowDepth(text, name);
+  std::vector<YAML::Node> docs;
   try {
-    return YamlValue(YAML::Load(text), "", file);
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(InputIssue{{name, e.mark.line + 1, e.mark.column + 1}, "", "valid YAML", e.msg});
   }
+  if (docs.size() > 1) {
+    const YAML::Mark m = docs[1].Mark();
+    refuseDocument(name, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, "one YAML document",
+                   std::to_string(docs.size()) + " documents (separated by '---')");
+  }
+  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
+  DocumentChecker(name).check(root, 0);
+  return YamlValue(root, "", file);
 }
 
 YamlValue loadYamlFile(const std::filesystem::path& path) { return parseYamlString(readTextFile(path), path.string()); }

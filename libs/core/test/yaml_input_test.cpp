@@ -53,5 +53,45 @@ TEST(YamlInput, GoodValuesRead) {
   EXPECT_TRUE(v.at("b").asBool());
 }
 
+TEST(YamlInput, DuplicateKeysAreRefusedAtTheSecond) {
+  const auto msg = errorOf("a: 1\nb: 2\na: 3\n", [](const YamlValue&) {});
+  EXPECT_EQ(msg, "t.yaml:3:1: key 'a': expected each key once per mapping, got a duplicate key");
+  EXPECT_NE(errorOf("o:\n  - {id: x, id: y}\n", [](const YamlValue&) {}).find("key 'id'"), std::string::npos);
+}
+
+TEST(YamlInput, ASecondDocumentIsRefused) {
+  const auto msg = errorOf("a: 1\n---\nb: 2\n", [](const YamlValue&) {});
+  EXPECT_NE(msg.find("expected one YAML document, got 2 documents"), std::string::npos) << msg;
+  EXPECT_EQ(errorOf("---\na: 1\n", [](const YamlValue&) {}), "");
+}
+
+TEST(YamlInput, DeepNestingIsRefusedQuickly) {
+  const std::string flow = "a: " + std::string(100000, '[') + std::string(100000, ']') + "\n";
+  EXPECT_NE(errorOf(flow, [](const YamlValue&) {}).find("nested at most 64 levels"), std::string::npos);
+  std::string block = "a:\n";
+  for (int i = 1; i < 80; ++i) block += std::string(static_cast<std::size_t>(2 * i), ' ') + "b:\n";
+  EXPECT_NE(errorOf(block, [](const YamlValue&) {}).find("nested at most 64 levels"), std::string::npos);
+  // Quoted brackets are text, not nesting.
+  EXPECT_EQ(errorOf("a: '" + std::string(100, '[') + "'\n", [](const YamlValue&) {}), "");
+}
+
+TEST(YamlInput, AliasBombIsBounded) {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 9; ++i)
+    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + std::string("*a") + std::to_string(i - 1) +
+            ", *a" + std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + ", *a" +
+            std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + ", *a" +
+            std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + "]\n";
+  EXPECT_NE(errorOf(text, [](const YamlValue&) {}).find("nodes (aliases included)"), std::string::npos);
+}
+
+TEST(YamlInput, ControlCharactersInStringsAreRefused) {
+  const auto msg = errorOf("id: \"ab\\0c\"\n", [](const YamlValue& v) { v.at("id").asString(); });
+  EXPECT_EQ(msg,
+            "t.yaml:1:5: key 'id': expected a string without control characters, got a string with character "
+            "code 0");
+  EXPECT_EQ(errorOf("id: \"tab\\there\"\n", [](const YamlValue& v) { v.at("id").asString(); }), "");
+}
+
 }  // namespace
 }  // namespace manava

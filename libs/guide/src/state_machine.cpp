@@ -123,6 +123,11 @@ GuideParams guideParamsFromYaml(const YamlValue& doc) {
                  "exit_offset_m", "with_person_m"});
     p.prediction_horizon_s = s.at("prediction_horizon_s").asPositive();
     p.prediction_step_s = s.at("prediction_step_s").asPositive();
+    // Bounded work: predictions cost horizon / step steps per decision.
+    if (p.prediction_horizon_s > 60.0)
+      s.at("prediction_horizon_s").fail("a horizon in (0, 60] s", s.at("prediction_horizon_s").describe());
+    if (p.prediction_step_s < 0.01 || p.prediction_step_s > p.prediction_horizon_s)
+      s.at("prediction_step_s").fail("a step in [0.01, prediction_horizon_s] s", s.at("prediction_step_s").describe());
     p.side_offset_m = s.at("side_offset_m").asPositive();
     p.side_ahead_m = s.at("side_ahead_m").asDouble();
     p.front_offset_m = s.at("front_offset_m").asPositive();

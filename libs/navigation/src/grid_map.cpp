@@ -140,8 +140,8 @@ OccupancyGrid loadRosMap(const std::filesystem::path& yaml_path) {
   std::string bytes;
   try {
     bytes = readTextFile(img_path);
-  } catch (const InputError&) {
-    image.fail("a readable PGM file", "'" + img_path.string() + "' (cannot be read)");
+  } catch (const InputError& e) {
+    image.fail("a readable PGM file", "'" + img_path.string() + "' (" + e.issues().front().got + ")");
   }
   const PgmImage img = parsePgm(bytes, img_path.string());
   OccupancyGrid grid(img.width, img.height, res, Vec2(origin[0], origin[1]));

@@ -73,6 +73,7 @@ std::vector<Track> loadTracksCsv(const std::filesystem::path& path) {
     tr.t_s.push_back(v[1]);
     tr.p.emplace_back(v[3], v[4]);
   }
+  if (by_id.empty()) fail("at least one row of tracks after the header", "only the header");
   std::vector<Track> out;
   for (auto& [id, tr] : by_id) out.push_back(std::move(tr));
   return out;

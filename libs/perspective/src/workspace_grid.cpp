@@ -44,6 +44,70 @@ void sampleTriangle(const Vec3& a, const Vec3& b, const Vec3& c, double step, F&
     }
 }
 
+/// The workspace box seen from a shape's frame: the bounds of its corners mapped by X_SW, widened
+/// by `margin`. Sampling is clipped to it, so an object far larger than the workspace (a floor, a
+/// typo such as a 100 m box) costs about as much as the workspace and not its own volume.
+Aabb workspaceInShapeFrame(const Pose& X_WS, const Aabb& ws, double margin) {
+  const Pose X_SW = X_WS.inverse();
+  Aabb out;
+  for (int i = 0; i < 8; ++i)
+    out.extend(X_SW * Vec3((i & 1) ? ws.max.x() : ws.min.x(), (i & 2) ? ws.max.y() : ws.min.y(),
+                           (i & 4) ? ws.max.z() : ws.min.z()));
+  out.min -= Vec3::Constant(margin);
+  out.max += Vec3::Constant(margin);
+  return out;
+}
+
+/// Clips [lo, hi] to `clip`; false when nothing is left.
+bool clipBox(Vec3& lo, Vec3& hi, const Aabb& clip) {
+  lo = lo.cwiseMax(clip.min);
+  hi = hi.cwiseMin(clip.max);
+  return (lo.array() <= hi.array()).all();
+}
+
+/// The angles [a0, a1] (rad) of the circle of radius r about z that can lie in the xy part of
+/// `box`; false when none can. A box around the axis gives the whole turn.
+bool arcInBox(double r, const Aabb& box, double& a0, double& a1) {
+  const double nx = std::max({box.min.x(), 0.0, -box.max.x()}), ny = std::max({box.min.y(), 0.0, -box.max.y()});
+  const double fx = std::max(std::abs(box.min.x()), std::abs(box.max.x()));
+  const double fy = std::max(std::abs(box.min.y()), std::abs(box.max.y()));
+  if (r < std::hypot(nx, ny) || r > std::hypot(fx, fy)) return false;
+  if (nx == 0.0 && ny == 0.0) {
+    a0 = 0.0;
+    a1 = 2 * kPi;
+    return true;
+  }
+  const double c = std::atan2(0.5 * (box.min.y() + box.max.y()), 0.5 * (box.min.x() + box.max.x()));
+  double lo = kPi, hi = -kPi;
+  for (int i = 0; i < 4; ++i) {
+    const double a = std::atan2((i & 2) ? box.max.y() : box.min.y(), (i & 1) ? box.max.x() : box.min.x());
+    const double d = std::remainder(a - c, 2 * kPi);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  }
+  a0 = c + lo;
+  a1 = c + hi;
+  return true;
+}
+
+/// Sutherland-Hodgman: the part of polygon `poly` inside `box`.
+std::vector<Vec3> clipPolygon(std::vector<Vec3> poly, const Aabb& box) {
+  for (int axis = 0; axis < 3 && !poly.empty(); ++axis)
+    for (int side = 0; side < 2 && !poly.empty(); ++side) {
+      const double bound = side == 0 ? box.min[axis] : box.max[axis];
+      const auto inside = [&](const Vec3& p) { return side == 0 ? p[axis] >= bound : p[axis] <= bound; };
+      std::vector<Vec3> out;
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Vec3& a = poly[i];
+        const Vec3& b = poly[(i + 1) % poly.size()];
+        if (inside(a)) out.push_back(a);
+        if (inside(a) != inside(b)) out.push_back(a + (b - a) * ((bound - a[axis]) / (b[axis] - a[axis])));
+      }
+      poly = std::move(out);
+    }
+  return poly;
+}
+
 }  // namespace
 
 WorkspaceGrid::WorkspaceGrid(const world::Scene& scene, const GridParams& params)
@@ -107,38 +171,62 @@ void WorkspaceGrid::voxelise(const world::Scene& scene, EntityId e, Bitset& out)
     const world::Body& body = scene.bodies()[b];
     const Pose& X = body.X_WG;
     if (!shapeAabb(*body.shape, X).overlaps(Aabb{ws_.min, ws_.max})) continue;
+    const Aabb clip = workspaceInShapeFrame(X, Aabb{ws_.min, ws_.max}, step);
     std::visit(
         [&](const auto& s) {
           using T = std::decay_t<decltype(s)>;
           if constexpr (std::is_same_v<T, world::Box>) {
-            const Vec3 h = 0.5 * s.size - Vec3::Constant(eps);
-            lattice(-h, h, step, [&](const Vec3& p) { mark(X, p); });
+            Vec3 lo = -(0.5 * s.size - Vec3::Constant(eps)), hi = 0.5 * s.size - Vec3::Constant(eps);
+            if (clipBox(lo, hi, clip)) lattice(lo, hi, step, [&](const Vec3& p) { mark(X, p); });
           } else if constexpr (std::is_same_v<T, world::Cylinder>) {
             const double r = s.radius - eps, hz = 0.5 * s.height - eps;
-            lattice(Vec3(-r, -r, -hz), Vec3(r, r, hz), step, [&](const Vec3& p) {
-              if (p.x() * p.x() + p.y() * p.y() <= r * r) mark(X, p);
-            });
-            const int nr = std::max(8, static_cast<int>(std::ceil(2 * kPi * r / step)));
+            Vec3 lo(-r, -r, -hz), hi(r, r, hz);
+            if (clipBox(lo, hi, clip)) {
+              lattice(lo, hi, step, [&](const Vec3& p) {
+                if (p.x() * p.x() + p.y() * p.y() <= r * r) mark(X, p);
+              });
+            }
+            // The rim, for cylinders thinner than a cell; only its arc and height inside the workspace.
+            double a0 = 0.0, a1 = 0.0;
+            if (!arcInBox(r, clip, a0, a1)) return;
+            const bool full = a1 - a0 >= 2 * kPi - 1e-12;
+            const int nr = std::max(8, static_cast<int>(std::ceil((a1 - a0) * r / step)));
             const int nz = std::max(1, static_cast<int>(std::ceil(2 * hz / step)));
-            for (int k = 0; k <= nz; ++k)
-              for (int i = 0; i < nr; ++i) {
-                const double a = 2 * kPi * i / nr;
+            const int k0 = std::max(0, static_cast<int>(std::floor((clip.min.z() + hz) / (2 * hz) * nz)));
+            const int k1 = std::min(nz, static_cast<int>(std::ceil((clip.max.z() + hz) / (2 * hz) * nz)));
+            for (int k = k0; k <= k1; ++k)
+              for (int i = 0; i < nr + (full ? 0 : 1); ++i) {
+                const double a = a0 + (a1 - a0) * i / nr;
                 mark(X, Vec3(r * std::cos(a), r * std::sin(a), -hz + 2 * hz * k / nz));
               }
           } else if constexpr (std::is_same_v<T, world::Sphere>) {
             const double r = s.radius - eps;
-            lattice(Vec3::Constant(-r), Vec3::Constant(r), step, [&](const Vec3& p) {
-              if (p.squaredNorm() <= r * r) mark(X, p);
-            });
+            Vec3 lo = Vec3::Constant(-r), hi = Vec3::Constant(r);
+            if (clipBox(lo, hi, clip)) {
+              lattice(lo, hi, step, [&](const Vec3& p) {
+                if (p.squaredNorm() <= r * r) mark(X, p);
+              });
+            }
             const world::TriMesh m = world::tessellate(s, 16);
             for (const Vec3f& v : m.vertices) mark(X, v.cast<double>() * (r / std::max(1e-9, s.radius)));
           } else {
             const world::TriMesh& m = *s.mesh;
-            for (const auto& t : m.triangles)
-              sampleTriangle(m.vertices[static_cast<std::size_t>(t[0])].template cast<double>(),
-                             m.vertices[static_cast<std::size_t>(t[1])].template cast<double>(),
-                             m.vertices[static_cast<std::size_t>(t[2])].template cast<double>(), step,
-                             [&](const Vec3& p) { mark(X, p); });
+            const auto in = [&](const Vec3& p) {
+              return (p.array() >= clip.min.array()).all() && (p.array() <= clip.max.array()).all();
+            };
+            for (const auto& t : m.triangles) {
+              const Vec3 a = m.vertices[static_cast<std::size_t>(t[0])].template cast<double>();
+              const Vec3 b = m.vertices[static_cast<std::size_t>(t[1])].template cast<double>();
+              const Vec3 c = m.vertices[static_cast<std::size_t>(t[2])].template cast<double>();
+              if (in(a) && in(b) && in(c)) {
+                sampleTriangle(a, b, c, step, [&](const Vec3& p) { mark(X, p); });
+                continue;
+              }
+              // A triangle reaching out of the workspace: only its part inside is sampled.
+              const std::vector<Vec3> poly = clipPolygon({a, b, c}, clip);
+              for (std::size_t i = 1; i + 1 < poly.size(); ++i)
+                sampleTriangle(poly[0], poly[i], poly[i + 1], step, [&](const Vec3& p) { mark(X, p); });
+            }
           }
         },
         *body.shape);
@@ -178,7 +266,7 @@ void WorkspaceGrid::extractSupports(const world::Scene& scene, EntityId e) {
     nrm.normalize();
     if (nrm.z() < cos_tol) continue;
     const Vec3 centroid = (a + b + c) / 3.0;
-    sampleTriangle(a, b, c, step, [&](const Vec3& p_raw) {
+    const auto visit = [&](const Vec3& p_raw) {
       // Pull samples 0.1 mm towards the centroid so facet edges on a cell boundary stay inside.
       const Vec3 to_c = centroid - p_raw;
       const double dn = to_c.norm();
@@ -202,7 +290,18 @@ void WorkspaceGrid::extractSupports(const world::Scene& scene, EntityId e) {
         open_.set(idx);
         open_of_[ei].set(idx);
       }
-    });
+    };
+    // Facets of an object far larger than the workspace are sampled only where they meet it.
+    const Aabb ws_box{ws_.min - Vec3::Constant(ws_.cell), ws_.max + Vec3::Constant(ws_.cell)};
+    const auto in = [&](const Vec3& p) {
+      return (p.array() >= ws_box.min.array()).all() && (p.array() <= ws_box.max.array()).all();
+    };
+    if (in(a) && in(b) && in(c)) {
+      sampleTriangle(a, b, c, step, visit);
+    } else {
+      const std::vector<Vec3> poly = clipPolygon({a, b, c}, ws_box);
+      for (std::size_t i = 1; i + 1 < poly.size(); ++i) sampleTriangle(poly[0], poly[i], poly[i + 1], step, visit);
+    }
   }
 }
 

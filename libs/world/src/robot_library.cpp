@@ -10,9 +10,11 @@
 
 #include "agent_model_internal.h"
 #include "manava/core/error.h"
+#include "manava/core/file_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/core/yaml_input.h"
 #include "manava/world/agent_model.h"
+#include "manava/world/robot_loader.h"
 
 namespace manava::world {
 
@@ -187,6 +189,15 @@ std::shared_ptr<const AgentModel> loadFromFiles(const fs::path& urdf_path, const
 
 }  // namespace
 
+std::shared_ptr<const AgentModel> parseRobotModel(const std::string& urdf_xml, const std::string& semantic_yaml,
+                                                  const std::string& urdf_source, const fs::path& mesh_base) {
+  auto model = std::make_shared<AgentModel>();
+  model->name = urdf_source;
+  model->kinematics = modelFromUrdf(urdf_xml, urdf_source, mesh_base);
+  parseSemantics(parseYamlString(semantic_yaml, urdf_source + " (semantics)"), model->kinematics, urdf_source, *model);
+  return model;
+}
+
 std::vector<std::string> builtinRobotNames() { return {"pr2", "jido", "hrp2"}; }
 
 std::shared_ptr<const AgentModel> loadRobotModel(const std::string& model_or_path, const fs::path& base_dir) {
@@ -206,10 +217,9 @@ std::shared_ptr<const AgentModel> loadRobotModel(const std::string& model_or_pat
           {}, "model", "a built-in robot (" + names + ") or a path to a .urdf file", "'" + model_or_path + "'"});
     }
     path = p.is_absolute() ? p : base_dir / p;
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) {
-      throw InputError(InputIssue{{path.string(), 0, 0}, "model", "a readable URDF file", "no such file"});
-    }
+    const std::string kind = describeFileKind(path);
+    if (kind != "a regular file")
+      throw InputError(InputIssue{{path.string(), 0, 0}, "model", "a readable URDF file", kind});
     name = model_or_path;
   }
   std::error_code ec;

@@ -6,18 +6,42 @@
 #include <cmath>
 #include <map>
 
+#include "manava/core/file_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/core/yaml_input.h"
+#include "manava/world/limits.h"
 
 namespace manava::world {
 
 namespace {
 
+/// A length (m) in (0, kMaxCoordinate_m]: sizes beyond a kilometre are typing or unit errors and
+/// would make grids and samplers do unbounded work.
+double readSize(const YamlValue& v) {
+  const double x = v.asPositive();
+  if (x > kMaxCoordinate_m) v.fail(fmt::format("a size in (0, {:g}] m", kMaxCoordinate_m), v.describe());
+  return x;
+}
+
+/// A point (m) with every coordinate within +-kMaxCoordinate_m.
+Vec3 readPoint(const YamlValue& v) {
+  const Vec3 p = v.asVec3();
+  for (std::size_t i = 0; i < 3; ++i)
+    if (std::abs(p[static_cast<int>(i)]) > kMaxCoordinate_m)
+      v[i].fail(fmt::format("a coordinate within [-{0:g}, {0:g}] m", kMaxCoordinate_m), v[i].describe());
+  return p;
+}
+
 Pose readPose(const YamlValue& v) {
   v.allowOnly({"xyz", "rpy"});
-  const Vec3 xyz = v.at("xyz").asVec3();
+  const Vec3 xyz = readPoint(v.at("xyz"));
   Vec3 rpy = Vec3::Zero();
-  if (auto r = v.find("rpy")) rpy = r->asVec3();
+  if (auto r = v.find("rpy")) {
+    rpy = r->asVec3();
+    for (std::size_t i = 0; i < 3; ++i)
+      if (std::abs(rpy[static_cast<int>(i)]) > 3600.0)
+        (*r)[i].fail("an angle within [-3600, 3600] deg", (*r)[i].describe());
+  }
   return makePose(xyz, rpy * (kPi / 180.0));
 }
 
@@ -27,38 +51,39 @@ Shape readShape(const YamlValue& v, const std::filesystem::path& base_dir) {
   if (keys.size() != 1)
     v.fail("exactly one of box, cylinder, sphere, mesh", std::to_string(keys.size()) + " shape kinds");
   if (auto b = v.find("box")) {
-    const auto n = b->asNumbers(3);
-    for (std::size_t i = 0; i < 3; ++i) (*b)[i].asPositive();
-    return Box{Vec3(n[0], n[1], n[2])};
+    b->asNumbers(3);
+    return Box{Vec3(readSize((*b)[0]), readSize((*b)[1]), readSize((*b)[2]))};
   }
   if (auto c = v.find("cylinder")) {
     c->allowOnly({"radius", "height"});
-    return Cylinder{c->at("radius").asPositive(), c->at("height").asPositive()};
+    return Cylinder{readSize(c->at("radius")), readSize(c->at("height"))};
   }
   if (auto s = v.find("sphere")) {
     s->allowOnly({"radius"});
-    return Sphere{s->at("radius").asPositive()};
+    return Sphere{readSize(s->at("radius"))};
   }
   const YamlValue m = v.at("mesh");
   m.allowOnly({"file", "scale"});
   Vec3 scale = Vec3::Ones();
   if (auto s = m.find("scale")) {
     if (s->isScalar()) {
-      scale = Vec3::Constant(s->asPositive());
+      scale = Vec3::Constant(readSize(*s));
     } else {
-      scale = s->asVec3();
-      for (std::size_t i = 0; i < 3; ++i) (*s)[i].asPositive();
+      s->asVec3();
+      scale = Vec3(readSize((*s)[0]), readSize((*s)[1]), readSize((*s)[2]));
     }
   }
   const YamlValue f = m.at("file");
-  const std::filesystem::path path = base_dir / f.asString();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    f.fail("a readable mesh file", "'" + f.asString() + "' (no such file)");
+  const std::string name = f.asString();
+  if (name.empty()) f.fail("a mesh file name", "an empty string");
+  const std::filesystem::path path = base_dir / name;
+  const std::string kind = describeFileKind(path);
+  if (kind != "a regular file") f.fail("a readable mesh file", "'" + name + "' (" + kind + ")");
   try {
     return MeshShape{loadMesh(path, scale), path.string()};
   } catch (const InputError& e) {
-    f.fail("a readable mesh file", "'" + f.asString() + "' (" + e.issues().front().got + ")");
+    const InputIssue& inner = e.issues().front();
+    f.fail(inner.expected, "'" + name + "': " + inner.got);
   }
 }
 
@@ -148,9 +173,10 @@ AgentEntry readAgent(const YamlValue& v, const std::filesystem::path& base_dir,
       if (in_model_file) throw;
       std::string names;
       for (const auto& n : builtinRobotNames()) names += (names.empty() ? "" : ", ") + n;
-      const bool missing_file = inner.got.find("no such file") != std::string::npos;
+      // A path that is no regular file says what it is ("no such file", "a directory").
+      const bool file_kind = !inner.got.empty() && inner.got.front() != '\'';
       m.fail("a built-in robot (" + names + ") or a readable URDF path",
-             "'" + m.asString() + "'" + (missing_file ? " (no such file)" : ""));
+             "'" + m.asString() + "'" + (file_kind ? " (" + inner.got + ")" : ""));
     }
   }
   a.q = a.model->kinematics.neutral();
@@ -178,17 +204,24 @@ AgentEntry readAgent(const YamlValue& v, const std::filesystem::path& base_dir,
 Workspace readWorkspace(const YamlValue& v) {
   v.allowOnly({"min", "max", "cell"});
   Workspace w;
-  w.min = v.at("min").asVec3();
-  w.max = v.at("max").asVec3();
-  if (auto c = v.find("cell")) w.cell = c->asPositive();
+  w.min = readPoint(v.at("min"));
+  w.max = readPoint(v.at("max"));
+  if (auto c = v.find("cell")) {
+    w.cell = c->asPositive();
+    if (w.cell < kMinCell_m || w.cell > kMaxCell_m)
+      c->fail(fmt::format("a cell size in [{:g}, {:g}] m", kMinCell_m, kMaxCell_m), c->describe());
+  }
   for (int i = 0; i < 3; ++i)
     if (!(w.max[i] > w.min[i]))
       v.at("max").fail(
           fmt::format("max > min on every axis (min is [{:g}, {:g}, {:g}])", w.min.x(), w.min.y(), w.min.z()),
           fmt::format("[{:g}, {:g}, {:g}]", w.max.x(), w.max.y(), w.max.z()));
-  if (w.cellCount() > kMaxWorkspaceCells) {
+  // Counted in double: Workspace::dims() is int per axis and would overflow first.
+  double cells = 1.0;
+  for (int i = 0; i < 3; ++i) cells *= std::max(1.0, std::ceil((w.max[i] - w.min[i]) / w.cell - 1e-9));
+  if (cells > double(kMaxWorkspaceCells)) {
     v.fail("a workspace of at most " + std::to_string(kMaxWorkspaceCells) + " cells (enlarge cell or shrink the box)",
-           std::to_string(w.cellCount()) + " cells");
+           fmt::format("{:.0f} cells", cells));
   }
   return w;
 }
@@ -227,6 +260,7 @@ Scene parseScene(const std::string& yaml_text, const std::string& name, const st
   };
   if (auto objs = root.find("objects")) {
     const std::size_t n = objs->size();
+    if (n > kMaxSceneObjects) objs->fail("at most " + std::to_string(kMaxSceneObjects) + " objects", objs->describe());
     for (std::size_t i = 0; i < n; ++i)
       collect(issues, [&] {
         const YamlValue ov = (*objs)[i];
@@ -237,6 +271,7 @@ Scene parseScene(const std::string& yaml_text, const std::string& name, const st
   std::map<long, std::shared_ptr<const AgentModel>> humans;
   if (auto ags = root.find("agents")) {
     const std::size_t n = ags->size();
+    if (n > kMaxSceneAgents) ags->fail("at most " + std::to_string(kMaxSceneAgents) + " agents", ags->describe());
     for (std::size_t i = 0; i < n; ++i)
       collect(issues, [&] {
         const YamlValue av = (*ags)[i];

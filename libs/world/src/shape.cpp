@@ -3,15 +3,20 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <fmt/format.h>
 
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstdio>
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
 
 #include "manava/core/error.h"
+#include "manava/core/file_checks.h"
+#include "manava/core/file_io.h"
+#include "manava/world/limits.h"
 
 namespace manava::world {
 
@@ -142,12 +147,20 @@ TriMesh convexHull(const std::vector<Vec3f>& points) {
     coords.push_back(p.y());
     coords.push_back(p.z());
   }
+  for (const auto& p : points)
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > 1e6f) return out;  // Qhull's precision model breaks down
+  // Qhull reports precision problems and errors on its error stream (dozens of lines asking for a
+  // bug report); a failed hull is an empty mesh here, so its messages go to a sink.
+  static FILE* const sink = [] {
+    FILE* f = std::fopen("/dev/null", "w");
+    return f ? f : std::tmpfile();
+  }();
   qhT qh_storage;
   qhT* qh = &qh_storage;
   QHULL_LIB_CHECK
-  qh_zero(qh, nullptr);
-  char options[] = "qhull Qt Q14";  // Qt: triangulated output; errors are silent (no file output)
-  const int rc = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, options, nullptr, nullptr);
+  qh_zero(qh, sink);
+  char options[] = "qhull Qt Q14";  // Qt: triangulated output
+  const int rc = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, options, nullptr, sink);
   if (rc == 0) {
     // Qhull's vertex ids are its own; map them to compact indices.
     std::vector<int> remap(static_cast<std::size_t>(qh->vertex_id) + 1, -1);
@@ -179,32 +192,59 @@ TriMesh convexHull(const std::vector<Vec3f>& points) {
 }
 
 std::shared_ptr<const TriMesh> loadMesh(const std::filesystem::path& path, const Vec3& scale) {
+  const std::string file = path.string();
+  auto refuse = [&](const std::string& expected, const std::string& got) {
+    throw InputError(InputIssue{{file, 0, 0}, "", expected, got});
+  };
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(scale[a]) || !(scale[a] > 0.0) || scale[a] > kMaxCoordinate_m)
+      refuse(fmt::format("a mesh scale in (0, {:g}]", kMaxCoordinate_m), fmt::format("{:g}", scale[a]));
+  // Assimp reads the file itself: refuse what readTextFile would (folders, devices, huge files).
+  const std::string kind = describeFileKind(path);
+  if (kind != "a regular file") refuse("a mesh file (OBJ, STL, DAE, ...)", kind);
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxInputFileBytes)
+    refuse("a mesh file of at most " + std::to_string(kMaxInputFileBytes) + " bytes", std::to_string(bytes) + " bytes");
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  const aiScene* scene =
+      importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
   if (!scene || !scene->mRootNode) {
-    throw InputError(
-        InputIssue{{path.string(), 0, 0}, "", "a readable mesh file (OBJ, STL, DAE, ...)", importer.GetErrorString()});
+    const std::string why = importer.GetErrorString();
+    refuse("a readable mesh file (OBJ, STL, DAE, ...)",
+           why.empty() ? "a file no mesh importer recognises" : "a file Assimp cannot read: " + why);
   }
   auto mesh = std::make_shared<TriMesh>();
+  std::size_t triangles = 0;
+  for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) triangles += scene->mMeshes[mi]->mNumFaces;
+  if (triangles > kMaxMeshTriangles)
+    refuse("a mesh of at most " + std::to_string(kMaxMeshTriangles) + " triangles", std::to_string(triangles));
   for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) {
     const aiMesh* am = scene->mMeshes[mi];
     const int base = static_cast<int>(mesh->vertices.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
       const aiVector3D& p = am->mVertices[v];
-      mesh->vertices.emplace_back(static_cast<float>(p.x * scale.x()), static_cast<float>(p.y * scale.y()),
-                                  static_cast<float>(p.z * scale.z()));
+      // Checked in double before the float cast: a NaN, an infinity or a vertex that scaling puts
+      // kilometres away would make every grid and ray test downstream meaningless or unbounded.
+      const Vec3 q(double(p.x) * scale.x(), double(p.y) * scale.y(), double(p.z) * scale.z());
+      if (!q.allFinite() || q.cwiseAbs().maxCoeff() > kMaxCoordinate_m) {
+        refuse(fmt::format("vertices within {:g} m of the origin after scaling", kMaxCoordinate_m),
+               fmt::format("vertex {} of mesh {} at ({:g}, {:g}, {:g}) x scale ({:g}, {:g}, {:g})", v, mi, p.x, p.y,
+                           p.z, scale.x(), scale.y(), scale.z()));
+      }
+      mesh->vertices.emplace_back(q.cast<float>());
     }
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3) continue;
+      bool in_range = true;
+      for (unsigned k = 0; k < 3; ++k) in_range = in_range && face.mIndices[k] < am->mNumVertices;
+      if (!in_range) refuse("faces indexing existing vertices", fmt::format("face {} of mesh {}", f, mi));
       mesh->triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
                                    base + static_cast<int>(face.mIndices[2]));
     }
   }
-  if (mesh->triangles.empty()) {
-    throw InputError(InputIssue{{path.string(), 0, 0}, "", "a mesh with at least one triangle", "none"});
-  }
+  if (mesh->triangles.empty()) refuse("a mesh with at least one triangle", "a file with no triangles");
   return mesh;
 }
 

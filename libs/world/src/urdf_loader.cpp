@@ -14,6 +14,7 @@
 
 #include "manava/core/error.h"
 #include "manava/world/kinematics.h"
+#include "manava/world/limits.h"
 #include "manava/world/shape.h"
 
 namespace manava::world {
@@ -183,11 +184,22 @@ KinematicModel modelFromUrdf(const std::string& urdf_xml, const std::string& sou
   std::map<std::string, int> link_index;
   std::map<std::string, std::shared_ptr<const TriMesh>> mesh_cache;
 
+  if (urdf_model->links_.size() > kMaxUrdfLinks || urdf_model->joints_.size() > kMaxUrdfLinks) {
+    fail(source, "", "a robot of at most " + std::to_string(kMaxUrdfLinks) + " links and joints",
+         std::to_string(urdf_model->links_.size()) + " links, " + std::to_string(urdf_model->joints_.size()) +
+             " joints");
+  }
   // Depth-first from the root in the file's child order (finalize() then sorts parent-first).
+  // A joint whose parent is one of its own descendants makes the child lists a cycle: each link is
+  // visited once, and a second visit is that cycle (the walk would otherwise never end).
   std::vector<urdf::LinkConstSharedPtr> stack{root};
   while (!stack.empty()) {
     urdf::LinkConstSharedPtr l = stack.back();
     stack.pop_back();
+    if (link_index.count(l->name)) {
+      fail(source, "link '" + l->name + "'", "a kinematic tree (each link the child of one joint, no cycles)",
+           "a link reached twice from root '" + root->name + "'");
+    }
     Link link;
     link.name = l->name;
     std::vector<urdf::CollisionSharedPtr> collisions = l->collision_array;

@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "manava/core/file_io.h"
-#include "test_scenes.h"
 #include "manava_build_paths.h"  // MANAVA_DATA_DIR and friends (generated)
+#include "test_scenes.h"
 
 namespace manava::world {
 namespace {

@@ -1,5 +1,6 @@
 // Errors of manava: bad input (InputError, tier 1) and always-on invariant checks (tier 3).
-// Reasoner and planner outcomes are never exceptions; they are status values (see status.h: Status, FailureRecord, Outcome).
+// Reasoner and planner outcomes are never exceptions; they are status values (see status.h: Status, FailureRecord,
+// Outcome).
 #pragma once
 
 #include <stdexcept>

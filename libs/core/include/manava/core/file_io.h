@@ -1,5 +1,6 @@
-// File helpers: whole-file reads with clear errors, and atomic writes (temp file + rename) so a
-// failing run never leaves a half-written output.
+// File helpers: whole-file reads with clear errors (regular files and pipes only, bounded size;
+// see file_checks.h), and writes that never half-write a file nor replace a device: temp file +
+// rename for regular files, direct writes for devices and pipes.
 #pragma once
 
 #include <filesystem>
@@ -7,11 +8,14 @@
 
 namespace manava {
 
-/// Reads a whole file. @throws InputError naming the file when it cannot be read.
+/// Reads a whole file. Directories, devices and files over kMaxInputFileBytes are refused.
+/// @throws InputError naming the file and what it is when it cannot be read.
 std::string readTextFile(const std::filesystem::path& path);
 
-/// Writes `content` to `path` atomically: a temporary file beside it, then rename.
-/// Creates parent directories. @throws std::runtime_error when the file cannot be written.
+/// Writes `content` to `path`. A regular (or absent) file is replaced atomically: a temporary file
+/// beside it, then rename. Anything else (a device such as /dev/null, a pipe) is written directly
+/// and never replaced. Creates parent directories (apps refuse a missing folder earlier, with
+/// checkOutputFile). @throws std::runtime_error when the write fails (a full disk, /dev/full).
 void writeFileAtomic(const std::filesystem::path& path, const std::string& content);
 
 /// The bundled data directory (scenes, robots): $MANAVA_DATA if set, else the source tree's data/.

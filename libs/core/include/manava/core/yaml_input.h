@@ -75,7 +75,9 @@ class YamlValue {
   std::shared_ptr<const std::string> file_;
 };
 
-/// Parses a YAML file. @throws InputError for unreadable files and syntax errors (with line).
+/// Parses a YAML file: one document, each key once per mapping, nesting (64 levels) and size
+/// (2,000,000 nodes, aliases counted each time) bounded, as docs/cli.md says. @throws InputError for unreadable files
+/// and syntax errors (with line).
 YamlValue loadYamlFile(const std::filesystem::path& path);
 /// Parses YAML text; `name` stands for the file in messages.
 YamlValue parseYamlString(const std::string& text, const std::string& name);

@@ -53,7 +53,9 @@ Aabb shapeAabb(const Shape& s, const Pose& X_WS);
 TriMesh convexHull(const std::vector<Vec3f>& points);
 
 /// Loads a mesh file (OBJ, STL, DAE, … through Assimp), merges all its meshes and scales it.
-/// @throws InputError naming the file when it cannot be read or holds no triangles.
+/// @throws InputError naming the file when it cannot be read, holds no triangles, more than
+/// kMaxMeshTriangles, or a vertex that is not finite or beyond kMaxCoordinate_m once scaled
+/// (limits.h).
 std::shared_ptr<const TriMesh> loadMesh(const std::filesystem::path& path, const Vec3& scale);
 
 }  // namespace manava::world

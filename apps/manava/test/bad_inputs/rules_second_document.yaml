@@ -1,0 +1,3 @@
+people: 1
+---
+people: 2

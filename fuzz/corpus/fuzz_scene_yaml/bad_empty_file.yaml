@@ -1,0 +1,1 @@
+# expect: : expected a scene mapping (name, workspace, objects, agents), got nothing

@@ -1,0 +1,3 @@
+# expect: :2:1: expected a scene mapping (name, workspace, objects, agents), got a list of 2
+- just
+- a list

@@ -1,0 +1,11 @@
+// A URDF and its semantic YAML (eye, fov, arms, postures), separated by a line "---SEMANTICS---".
+#include "fuzz_common.h"
+#include "manava/world/robot_loader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const auto [urdf, yaml] =
+      manava::fuzz::splitInput(std::string(reinterpret_cast<const char*>(data), size), "\n---SEMANTICS---\n");
+  manava::fuzz::expectOnlyInputErrors(
+      [&] { manava::world::parseRobotModel(urdf, yaml, "fuzz.urdf", manava::fuzz::scratchDir()); });
+  return 0;
+}

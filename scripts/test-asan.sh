@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Builds manava with AddressSanitizer + UndefinedBehaviorSanitizer into build-asan/ (clang, see
+# asan-configure.sh) and runs tests. Default: the CTest suite of what is built there (arguments go
+# to ctest; MANAVA_ASAN_FULL=1 builds every layer). With MANAVA_ASAN_TESTS="core_test world_test ..."
+# only those test binaries (and the manava binary they drive) are built and run.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$root/build-asan"
+jobs="${MANAVA_JOBS:-$(nproc)}"
+"$root/scripts/asan-configure.sh"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+if [ -n "${MANAVA_ASAN_TESTS:-}" ]; then
+  # shellcheck disable=SC2086
+  cmake --build "$build" -j "$jobs" --target manava $MANAVA_ASAN_TESTS
+  for t in $MANAVA_ASAN_TESTS; do
+    echo "asan: $t"
+    "$build/bin/$t" --gtest_brief=1
+  done
+  exit 0
+fi
+cmake --build "$build" -j "$jobs"
+cd "$build"
+ctest --output-on-failure -j "$jobs" "$@"
