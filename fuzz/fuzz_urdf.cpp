@@ -3,8 +3,11 @@
 #include "manava/world/robot_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto [urdf, yaml] =
+  // Named parts, not a structured binding: clang 14 cannot capture those in lambdas.
+  const auto parts =
       manava::fuzz::splitInput(std::string(reinterpret_cast<const char*>(data), size), "\n---SEMANTICS---\n");
+  const std::string& urdf = parts.first;
+  const std::string& yaml = parts.second;
   manava::fuzz::expectOnlyInputErrors(
       [&] { manava::world::parseRobotModel(urdf, yaml, "fuzz.urdf", manava::fuzz::scratchDir()); });
   return 0;

@@ -177,6 +177,17 @@ KinematicModel modelFromUrdf(const std::string& urdf_xml, const std::string& sou
     fail(source, "", "a well-formed URDF <robot> description",
          parse_errors.empty() ? "text urdfdom could not parse" : "'" + parse_errors + "'");
   }
+  // A joint cycle makes urdfdom's links own each other (child_links holds shared pointers), so the
+  // model would never be freed: the links are unlinked on every way out of this function.
+  struct UnlinkOnExit {
+    urdf::ModelInterfaceSharedPtr model;
+    ~UnlinkOnExit() {
+      for (auto& entry : model->links_) {
+        entry.second->child_links.clear();
+        entry.second->child_joints.clear();
+      }
+    }
+  } unlink_on_exit{urdf_model};
   const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
   if (!root) fail(source, "", "a URDF with a root link", "no links");
 
