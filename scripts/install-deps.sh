@@ -10,6 +10,7 @@ pkgs=(
   libompl-dev libnlopt-cxx-dev libcpp-httplib-dev
   chromium
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${pkgs[@]}"; do
