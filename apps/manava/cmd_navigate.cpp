@@ -5,8 +5,8 @@
 
 #include "cli_checks.h"
 #include "command.h"
-#include "manava/core/file_checks.h"
 #include "manava/core/error.h"
+#include "manava/core/file_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/core/status.h"
 #include "manava/navigation/behaviours.h"
