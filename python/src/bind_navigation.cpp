@@ -18,11 +18,15 @@ struct MapPlanner {
   OccupancyGrid grid;
   Structure structure;
   std::unique_ptr<SocialPlanner> planner;
+  std::unique_ptr<ShortestPlanner> shortest;
+  std::unique_ptr<VoronoiPlanner> voronoi;
 
   MapPlanner(const std::string& map_yaml, const std::string& rules_yaml)
       : grid(loadRosMap(map_yaml)), structure(buildStructure(grid)) {
-    planner = std::make_unique<SocialPlanner>(grid, structure,
-                                              rules_yaml.empty() ? defaultRuleSet() : loadRuleSet(rules_yaml));
+    const RuleSet rules = rules_yaml.empty() ? defaultRuleSet() : loadRuleSet(rules_yaml);
+    planner = std::make_unique<SocialPlanner>(grid, structure, rules);
+    shortest = std::make_unique<ShortestPlanner>(grid, structure, rules.robot.radius_m);
+    voronoi = std::make_unique<VoronoiPlanner>(grid, structure, rules.robot.radius_m);
   }
 };
 
@@ -56,16 +60,16 @@ PyPlan plan(MapPlanner& mp, const Vec2& start, const Vec2& goal, const std::vect
   req.start_M = start;
   req.goal_M = goal;
   for (std::size_t i = 0; i < people.size(); ++i) req.people.push_back(personFrom(people[i], static_cast<int>(i)));
-  if (timeout_s) req.deadline = Deadline::in(*timeout_s);
+  const Deadline deadline = timeout_s ? Deadline::in(*timeout_s) : Deadline::never();
   PlanResult r;
   {
     py::gil_scoped_release nogil;
     if (kind == "social") {
-      r = mp.planner->plan(req);
+      r = mp.planner->plan(req, deadline);
     } else if (kind == "shortest") {
-      r = mp.planner->planShortest(req);
+      r = mp.shortest->plan(req, deadline);
     } else if (kind == "voronoi") {
-      r = mp.planner->planVoronoi(req);
+      r = mp.voronoi->plan(req, deadline);
     } else {
       py::gil_scoped_acquire gil;
       throw py::value_error("planner must be 'social', 'shortest' or 'voronoi', got '" + kind + "'");
