@@ -35,8 +35,8 @@ void stripTimings(nlohmann::json& j) {
   if (!j.is_object()) return;
   for (auto it = j.begin(); it != j.end();) {
     const std::string& k = it.key();
-    const bool timing = k == "timing" || k == "timing_ms" || (k.size() > 3 && k.compare(k.size() - 3, 3, "_ms") == 0) ||
-                        k.find("_ms_") != std::string::npos;
+    const bool timing = k == "timing" || k == "timing_ms" || k == "ms" ||
+                        (k.size() > 3 && k.compare(k.size() - 3, 3, "_ms") == 0) || k.find("_ms_") != std::string::npos;
     if (timing) {
       it = j.erase(it);
     } else {
@@ -48,7 +48,7 @@ void stripTimings(nlohmann::json& j) {
 
 void addNoTimingsFlag(CLI::App& sub, bool& flag) {
   sub.add_flag("--no-timings", flag,
-               "leave measured durations (*_ms, timing) out of the JSON: runs compare byte for byte");
+               "leave measured durations (ms, *_ms, timing) out of the JSON: runs compare byte for byte");
 }
 
 }  // namespace manava::cli

@@ -1,9 +1,11 @@
 #include "manava/manipulation/arm_kinematics.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
 
 namespace manava::manipulation {
 namespace {
@@ -38,7 +40,11 @@ Pose jointMotion(const world::Joint& j, double v) {
 struct ArmKinematics::Impl {
   KDL::Chain chain;
   std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk;
-  std::unique_ptr<KDL::ChainIkSolverPos_LMA> ik;
+  // Newton-Raphson with joint limits over KDL's own SVD (pinv). KDL's LMA solver was the first
+  // choice, but inside the full `manava` binary it aborted in an Eigen SVD assertion on valid input
+  // (not reproduced in the layer's own tests); see docs/manipulation.md.
+  std::unique_ptr<KDL::ChainIkSolverVel_pinv> ik_vel;
+  std::unique_ptr<KDL::ChainIkSolverPos_NR_JL> ik;
   int iterations = -1;
   Eigen::Matrix<double, 6, 1> weights;
 };
@@ -99,12 +105,21 @@ std::optional<Eigen::VectorXd> ArmKinematics::solve(const Pose& X_RH, const Eige
                                                     const std::function<bool(const Eigen::VectorXd&)>& accept,
                                                     int* rejected) const {
   const unsigned n = static_cast<unsigned>(dof());
+  // Non-finite input would only waste the restarts: refuse it here.
+  if (!X_RH.matrix().allFinite() || !seed.head(n).allFinite()) return std::nullopt;
   const KDL::Frame target = toKdl(X_RH);
   const Stopwatch watch;
   KDL::JntArray init(n), out(n);
   for (unsigned i = 0; i < n; ++i) init(i) = std::clamp(seed[i], lower_[i], upper_[i]);
   if (impl_->iterations != p.iterations) {
-    impl_->ik = std::make_unique<KDL::ChainIkSolverPos_LMA>(impl_->chain, impl_->weights, 1e-6, p.iterations, 1e-12);
+    KDL::JntArray q_min(n), q_max(n);
+    for (unsigned i = 0; i < n; ++i) {
+      q_min(i) = lower_[i];
+      q_max(i) = upper_[i];
+    }
+    impl_->ik_vel = std::make_unique<KDL::ChainIkSolverVel_pinv>(impl_->chain);
+    impl_->ik = std::make_unique<KDL::ChainIkSolverPos_NR_JL>(impl_->chain, q_min, q_max, *impl_->fk, *impl_->ik_vel,
+                                                              p.iterations, 1e-6);
     impl_->iterations = p.iterations;
   }
   for (int attempt = 0; attempt <= p.restarts; ++attempt) {

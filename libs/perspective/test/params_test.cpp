@@ -33,7 +33,7 @@ TEST(PerspectiveParamsFile, OverridesAndErrors) {
     return std::string();
   };
   EXPECT_EQ(error("grid:\n  sample_fraction: 1.5\n"),
-            "p.yaml:2:20: key 'grid.sample_fraction': expected a number in (0, 1], got 1.5");
+            "p.yaml:2:20: key 'grid.sample_fraction': expected a number in [0.05, 1], got 1.5");
   EXPECT_EQ(error("max_view_distance: 3\n")
                 .rfind("p.yaml:1:1: key 'max_view_distance': expected one of the keys grid, max_view_distance_m", 0),
             0u);
