@@ -116,7 +116,7 @@ function(manava_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_options(${name} PRIVATE ${MANAVA_WARNINGS})
-  target_include_directories(${name} PRIVATE ${MANAVA_GENERATED_DIR})
+  target_include_directories(${name} PRIVATE ${MANAVA_GENERATED_DIR} ${PROJECT_SOURCE_DIR}/test/support)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 

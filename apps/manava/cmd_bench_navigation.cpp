@@ -8,20 +8,9 @@
 #include "manava/core/file_io.h"
 #include "manava/navigation/eval_stats.h"
 #include "manava/navigation/scenarios.h"
+#include "metric_json.h"
 
 namespace {
-/// A metric as JSON: integer counts, booleans, numbers, null for nothing-happened.
-nlohmann::json metricJson(const manava::navigation::MetricValue& v) {
-  using K = manava::navigation::MetricValue::Kind;
-  switch (v.kind) {
-    case K::kCount: return static_cast<long long>(v.value);
-    case K::kBool: return v.value != 0.0;
-    case K::kNumber: return v.value;
-    case K::kNull: return nullptr;
-  }
-  return nullptr;
-}
-
 /// `--eval SET`: every planner on an issue-16 evaluation set (yielding people); medians and 95 %
 /// bootstrap intervals per planner, and the must-show comparison of social against predictive.
 int runEvaluation(const std::string& set, int limit, const std::vector<manava::navigation::PlannerKind>& kinds,
@@ -65,7 +54,7 @@ int runEvaluation(const std::string& set, int limit, const std::vector<manava::n
       x.work.push_back(m.social_work);
       x.deviation.push_back(m.people_deviation_m);
       nlohmann::json run{{"planner", toString(k)}, {"scenario", s.name}};
-      for (const auto& [name, v] : metricFields(m)) run["metrics"][name] = metricJson(v);
+      for (const auto& [name, v] : metricFields(m)) run["metrics"][name] = manava::cli::metricJson(v);
       if (json) j["runs"].push_back(std::move(run));
       if (++done % 25 == 0)
         std::fprintf(stderr, "bench navigation --eval %s: %d / %d runs\n", set.c_str(), done, total);
@@ -172,7 +161,7 @@ MANAVA_BENCH_TARGET(
             totals[toString(k)][set + "_success"] += m.success;
             totals[toString(k)][set + "_reached"] += m.reached;
             nlohmann::json run{{"planner", toString(k)}, {"scenario", s.name}, {"set", set}};
-            for (const auto& [name, v] : metricFields(m)) run["metrics"][name] = metricJson(v);
+            for (const auto& [name, v] : metricFields(m)) run["metrics"][name] = manava::cli::metricJson(v);
             j["runs"].push_back(run);
             if (!*json) {
               std::printf("%-26s %-9s %4d %4d %7.2f %6.3f %6.1f %6d %5d %6.1f %7.2f %5d\n", s.name.c_str(), toString(k),

@@ -15,20 +15,9 @@
 #include "manava/navigation/reactive_people.h"
 #include "manava/navigation/scenarios.h"
 #include "manava/navigation/svg.h"
+#include "metric_json.h"
 
 namespace {
-
-/// A metric as JSON: integer counts, booleans, numbers, null for nothing-happened.
-nlohmann::json metricJson(const manava::navigation::MetricValue& v) {
-  using K = manava::navigation::MetricValue::Kind;
-  switch (v.kind) {
-    case K::kCount: return static_cast<long long>(v.value);
-    case K::kBool: return v.value != 0.0;
-    case K::kNumber: return v.value;
-    case K::kNull: return nullptr;
-  }
-  return nullptr;
-}
 
 std::vector<double> parseNumbers(const std::string& s, const std::string& opt, std::size_t lo, std::size_t hi) {
   std::vector<double> v;
@@ -171,7 +160,7 @@ MANAVA_COMMAND(
                                  {"radius", i < r.sim.person_radii.size() ? r.sim.person_radii[i] : 0.25},
                                  {"samples", std::move(samples)}});
         }
-        for (const auto& [k, v] : metricFields(r.metrics)) j["metrics"][k] = metricJson(v);
+        for (const auto& [k, v] : metricFields(r.metrics)) j["metrics"][k] = manava::cli::metricJson(v);
         j["events"] = nlohmann::json::array();
         for (const auto& e : r.sim.events) {
           j["events"].push_back({{"t", e.t_s},

@@ -9,7 +9,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "manava_build_paths.h"  // MANAVA_EXE, MANAVA_DATA_DIR (generated)
+#include "manava_build_paths.h"
+#include "manava_testing/run_command.h"  // MANAVA_EXE, MANAVA_DATA_DIR (generated)
 
 namespace {
 
@@ -21,14 +22,8 @@ struct CliRun {
 };
 
 CliRun run(const std::string& args) {
-  CliRun r;
-  FILE* p = popen((std::string(MANAVA_EXE) + " " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const manava::testing::CommandRun c = manava::testing::runCommand((std::string(MANAVA_EXE) + " " + args + " 2>&1"));
+  return {c.code, c.out};
 }
 
 fs::path writeFile(const std::string& name, const std::string& text) {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "manava_build_paths.h"
+#include "manava_testing/run_command.h"
 
 namespace {
 
@@ -24,14 +25,8 @@ CliRun run(const std::string& args, bool merge_stderr = true) {
   const fs::path cache = fs::temp_directory_path() / ("manava-aff-cli-" + std::to_string(::getpid()));
   const std::string cmd = "MANAVA_CACHE_DIR=" + cache.string() + " " + std::string(MANAVA_EXE) + " " + args +
                           (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const manava::testing::CommandRun c = manava::testing::runCommand(cmd);
+  return {c.code, c.out};
 }
 
 const std::string kDefault = MANAVA_DATA_DIR "/scenes/table-two-humans-pr2.yaml";

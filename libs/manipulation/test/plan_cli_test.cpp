@@ -10,6 +10,7 @@
 
 #include "manava/core/file_io.h"
 #include "manava_build_paths.h"
+#include "manava_testing/run_command.h"
 
 namespace {
 
@@ -20,14 +21,8 @@ struct CliRun {
 
 CliRun run(const std::string& args) {
   const std::string cmd = std::string(MANAVA_EXE) + " plan " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const manava::testing::CommandRun c = manava::testing::runCommand(cmd);
+  return {c.code, c.out};
 }
 
 const std::string kScene = MANAVA_DATA_DIR "/scenes/table-two-humans-pr2.yaml";

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "manava_build_paths.h"
+#include "manava_testing/run_command.h"
 
 namespace {
 
@@ -19,13 +20,9 @@ struct CliRun {
 CliRun facts(const std::string& args) {
   const std::string err_file = testing::TempDir() + "facts_cli_err.txt";
   const std::string cmd = std::string(MANAVA_EXE) + " facts " + args + " 2>" + err_file;
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
+  const manava::testing::CommandRun c = manava::testing::runCommand(cmd);
+  CliRun r{c.code, c.out, {}};
   std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   if (FILE* e = std::fopen(err_file.c_str(), "r")) {
     while (std::fgets(buf.data(), buf.size(), e)) r.err += buf.data();
     std::fclose(e);
