@@ -44,12 +44,54 @@ std::optional<std::vector<int>> movableJointsBetween(const KinematicModel& model
   return up;
 }
 
+namespace {
+
+/// Every joint (fixed ones included) from `ancestor` down to `link`, top first.
+std::vector<int> chainJoints(const KinematicModel& model, int ancestor, int link) {
+  std::vector<int> chain;
+  for (int l = link; l != ancestor && model.links[l].parent_joint >= 0;) {
+    const int pj = model.links[l].parent_joint;
+    chain.push_back(pj);
+    l = model.joints[pj].parent_link;
+  }
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+/// Shoulder->hand distance: the norm of the chain's own transform. Only the chain's joints move
+/// the hand relative to the shoulder, so the rest of the tree (wheels, fingers, the other arm)
+/// never needs evaluating.
+double chainDistance(const KinematicModel& model, const std::vector<int>& chain, const Eigen::VectorXd& q) {
+  Pose X = Pose::Identity();
+  for (int ji : chain) {
+    const Joint& j = model.joints[ji];
+    X = X * j.X_PJ;
+    switch (j.type) {
+      case JointType::Fixed: break;
+      case JointType::Revolute:
+      case JointType::Continuous:
+        X.linear() = X.linear() * Eigen::AngleAxisd(q[j.q_index], j.axis).toRotationMatrix();
+        break;
+      case JointType::Prismatic: X.translation() += X.linear() * (j.axis * q[j.q_index]); break;
+    }
+  }
+  return X.translation().norm();
+}
+
+}  // namespace
+
 double stretchedReach(const KinematicModel& model, const Arm& arm) {
-  std::vector<Pose> X;
+  const std::vector<int> chain = chainJoints(model, arm.shoulder_link, arm.hand_link);
+  // Work bound, in joint transforms: a 7-joint arm needs about 0.2 million for the full search;
+  // a pathological URDF arm of thousands of links stops early with the best stretch found so far
+  // (deterministic, since the bound counts work, not time).
+  constexpr std::size_t kMaxTransforms = 4'000'000;
+  std::size_t transforms = 0;
   auto distance = [&](const Eigen::VectorXd& q) {
-    forwardKinematics(model, Pose::Identity(), q, X);
-    return (X[arm.hand_link].translation() - X[arm.shoulder_link].translation()).norm();
+    transforms += chain.size();
+    return chainDistance(model, chain, q);
   };
+  auto exhausted = [&] { return transforms > kMaxTransforms; };
   auto range = [&](int j) {
     const Joint& jt = model.joints[j];
     if (jt.type == JointType::Continuous) return std::pair<double, double>(-kPi, kPi);
@@ -59,7 +101,7 @@ double stretchedReach(const KinematicModel& model, const Arm& arm) {
   std::mt19937 rng(12345);
   double best = 0.0;
   const Eigen::VectorXd q0 = model.neutral();
-  for (int start = 0; start < 6; ++start) {
+  for (int start = 0; start < 6 && !exhausted(); ++start) {
     Eigen::VectorXd q = q0;
     if (start > 0) {
       for (int j : arm.joints) {
@@ -69,9 +111,10 @@ double stretchedReach(const KinematicModel& model, const Arm& arm) {
     }
     double d = distance(q);
     // Coordinate search: a coarse grid per joint, then shrinking steps around the best value.
-    for (int sweep = 0; sweep < 8; ++sweep) {
+    for (int sweep = 0; sweep < 8 && !exhausted(); ++sweep) {
       const double before = d;
       for (int j : arm.joints) {
+        if (exhausted()) break;
         const int qi = model.joints[j].q_index;
         const auto [lo, hi] = range(j);
         double best_v = q[qi];

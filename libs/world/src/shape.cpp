@@ -17,6 +17,7 @@ extern "C" {
 #include "manava/core/file_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/world/limits.h"
+#include "mesh_header.h"
 
 namespace manava::world {
 
@@ -206,6 +207,10 @@ std::shared_ptr<const TriMesh> loadMesh(const std::filesystem::path& path, const
   const auto bytes = std::filesystem::file_size(path, ec);
   if (!ec && bytes > kMaxInputFileBytes)
     refuse("a mesh file of at most " + std::to_string(kMaxInputFileBytes) + " bytes", std::to_string(bytes) + " bytes");
+  if (!ec) {
+    if (auto mismatch = detail::meshHeaderMismatch(path, bytes))
+      refuse("a mesh whose declared sizes fit the file", *mismatch);
+  }
   Assimp::Importer importer;
   const aiScene* scene =
       importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -509,6 +510,40 @@ TEST_F(RobotFileTest, MissingFilesAndUnknownNames) {
     EXPECT_THAT(e.what(), HasSubstr("broken.urdf"));
     EXPECT_THAT(e.what(), HasSubstr("expected a well-formed URDF"));
   }
+}
+
+// Fuzz finding (issue 10): the stretched-reach search ran forward kinematics of the whole model for
+// every probe, so its cost grew with arm joints times model links (12 s for PR2 under ASan; hours
+// for a URDF arm of thousands of links). It now evaluates the shoulder->hand chain within a fixed
+// work bound. A straight 4000-joint arm stretched at q = 0 must load in seconds with its length.
+TEST_F(RobotFileTest, LongArmChainLoadsInBoundedTime) {
+  constexpr int kJoints = 4000;
+  constexpr double kStep = 0.0005;
+  std::string urdf =
+      "<robot name='snake'><link name='base'/><link name='head'/><link name='l0'/>\n"
+      "<joint name='pan' type='revolute'><parent link='base'/><child link='head'/>"
+      "<axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint>\n"
+      "<joint name='mount' type='fixed'><parent link='base'/><child link='l0'/></joint>\n";
+  for (int i = 1; i <= kJoints; ++i) {
+    urdf += "<link name='l" + std::to_string(i) + "'/><joint name='j" + std::to_string(i) +
+            "' type='revolute'><parent link='l" + std::to_string(i - 1) + "'/><child link='l" + std::to_string(i) +
+            "'/><origin xyz='" + std::to_string(kStep) +
+            " 0 0'/><axis xyz='0 0 1'/>"
+            "<limit lower='-0.1' upper='0.1' effort='1' velocity='1'/></joint>\n";
+  }
+  urdf += "</robot>";
+  const std::string yaml =
+      "name: snake\neye: {link: head}\nfov: {horizontal: 90, vertical: 60}\n"
+      "upper_torso_links: [base]\narms:\n  - {side: right, shoulder: l0, hand: l" +
+      std::to_string(kJoints) + "}\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto m = loadRobotModel(write("snake", urdf.c_str(), yaml.c_str()), dir_);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(m->semantics.arms.size(), 1u);
+  // Every joint at 0 is the straight arm, the longest one: kJoints * kStep exactly.
+  EXPECT_NEAR(m->semantics.arms[0].reach_length, kJoints * kStep, 1e-9);
+  // Unbounded, the search needed about 4000 x 67 x 4000 link transforms per sweep (hours).
+  EXPECT_LT(seconds, 30.0);
 }
 
 }  // namespace

@@ -1,6 +1,12 @@
 #include "manava/world/shape.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "manava/core/error.h"
 #include "manava_build_paths.h"  // MANAVA_DATA_DIR and friends (generated)
@@ -60,6 +66,34 @@ TEST(Shape, UnreadableMeshNamesTheFile) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/thing.obj"), std::string::npos);
   }
+}
+
+// The declared-size check before Assimp (a fuzz finding) must pass files whose counts fit exactly:
+// one triangle as ASCII PLY, binary PLY (3 x 12 vertex bytes + 13 face bytes) and OFF.
+TEST(Shape, PlyAndOffWithExactSizesLoad) {
+  const auto dir = std::filesystem::temp_directory_path() / ("manava_shape_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string header =
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  std::ofstream(dir / "a.ply") << "ply\nformat ascii 1.0\n" << header << "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  {
+    std::ofstream bin(dir / "b.ply", std::ios::binary);
+    bin << "ply\nformat binary_little_endian 1.0\n" << header;
+    const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    bin.write(reinterpret_cast<const char*>(v), sizeof v);
+    const unsigned char n = 3;
+    const std::int32_t f[3] = {0, 1, 2};
+    bin.write(reinterpret_cast<const char*>(&n), 1);
+    bin.write(reinterpret_cast<const char*>(f), sizeof f);
+  }
+  std::ofstream(dir / "c.off") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  for (const char* name : {"a.ply", "b.ply", "c.off"}) {
+    const auto m = loadMesh(dir / name, Vec3::Ones());
+    EXPECT_EQ(m->triangles.size(), 1u) << name;
+    EXPECT_NEAR(m->bounds().size().x(), 1.0, 1e-6) << name;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
