@@ -1,4 +1,4 @@
-// `manava facts SCENE [--stream STATES.jsonl] [--owner AGENT] [--at T] [--json]`: situation
+// `manava facts SCENE [--stream STATES.jsonl] [--params FILE] [--owner AGENT] [--at T] [--json]`: situation
 // assessment of a scene, or of a replayed world-state stream (the timeline of changes and events,
 // then the facts at the end or at T). Keys: docs/facts.md. The whole stream is read and checked
 // against the scene before anything is printed, so bad input prints one error and nothing else.
@@ -20,19 +20,23 @@ Runner setupFacts(CLI::App& sub) {
   auto owner = std::make_shared<std::string>();
   auto at = std::make_shared<double>(NAN);
   auto json = std::make_shared<bool>(false);
+  auto params_file = std::make_shared<std::string>();
   sub.add_option("SCENE", *file, "scene YAML")->required();
+  sub.add_option("--params", *params_file, "situation parameters YAML (keys: data/situation/situation.yaml)");
   sub.add_option("--stream", *stream, "world-state stream (JSON Lines) to replay");
   sub.add_option("--owner", *owner, "only this point of view: robot (ground truth) or an agent's beliefs");
   sub.add_option("--at", *at, "report the facts that held at time T (s) instead of the end");
-  sub.add_flag("--json", *json, "JSON output: facts[], changes[], events[], divergences[]");
+  sub.add_flag("--json", *json, "JSON output: facts[], changes[], events[], divergences[], params");
   return [=]() {
+    const situation::SituationParams params =
+        params_file->empty() ? situation::defaultSituationParams() : situation::loadSituationParams(*params_file);
     world::Scene scene = world::loadScene(*file);
     std::vector<world::WorldFrame> frames;
     if (!stream->empty()) {
       frames = world::loadWorldStream(*stream);
       world::validateWorldStream(scene, frames, *stream);
     }
-    situation::SituationAssessor sa(scene);
+    situation::SituationAssessor sa(scene, params);
     if (!owner->empty() && *owner != situation::kRobotOwner) {
       const auto b = sa.believers();
       if (std::find(b.begin(), b.end(), *owner) == b.end())

@@ -36,4 +36,6 @@ agents:
   pointing_stretch: 0.9
   proxemics: {intimate: 0.45, personal: 1.2, social: 3.6}
 beliefs:
-  predicates: [isOn, isIn, isInHandOf, isFloating]
+  predicates: [isOn, isIn, isInHandOf, isFloating]   # copied into an agent's beliefs when it perceives the subject
+  learn_from_absence: true      # seeing the believed place empty drops the location beliefs
+  absence_view_fraction: 0.5    # of the cells of the last perceived box in the No_Effort see map

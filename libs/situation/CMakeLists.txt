@@ -7,7 +7,7 @@ manava_library(situation
 
 manava_test(situation_test
   SOURCES test/fact_store_test.cpp test/object_states_test.cpp test/agent_states_test.cpp test/beliefs_test.cpp
-          test/stream_test.cpp test/data_files_test.cpp
+          test/stream_test.cpp test/data_files_test.cpp test/attention_behaviour_test.cpp
   DEPS manava::situation)
 
 # End-to-end tests of `manava facts` (the binary is built by apps/manava).

@@ -50,6 +50,7 @@ SituationAssessor::SituationAssessor(world::Scene& scene, const SituationParams&
     last_base_.push_back(a.X_WB);
   }
   touched_before_.resize(scene_.agents().size());
+  seen_box_.assign(scene_.agents().size(), std::vector<Aabb>(scene_.entities().size()));
 }
 
 SituationAssessor::~SituationAssessor() = default;
@@ -115,6 +116,7 @@ FrameStats SituationAssessor::step(const world::WorldFrame& frame, const std::st
     }
   }
   const double pms = msSince(t0);
+  const double cpu_p = threadCpuMs();
   if (options_.from_scratch) std::fill(changed.begin(), changed.end(), 1);
   FrameStats st = assess(frame.t, options_.from_scratch, changed, any || options_.from_scratch);
   st.changed_entities =
@@ -123,6 +125,8 @@ FrameStats SituationAssessor::step(const world::WorldFrame& frame, const std::st
   st.total_ms = msSince(t0);
   st.facts_ms = st.total_ms - pms;
   st.cpu_ms = threadCpuMs() - cpu0;
+  st.perspective_cpu_ms = cpu_p - cpu0;
+  st.facts_cpu_ms = st.cpu_ms - st.perspective_cpu_ms;
   t_ = frame.t;
   return st;
 }
@@ -164,19 +168,46 @@ std::vector<std::string> SituationAssessor::perceivedBy(std::size_t ai) const {
   return {seen.begin(), seen.end()};
 }
 
+bool SituationAssessor::placeInView(std::size_t ai, const Aabb& box) const {
+  if (!engine_ || box.empty()) return false;
+  const perspective::WorkspaceGrid& grid = engine_->grid();
+  const Bitset& seen = engine_->map(AgentId(static_cast<AgentId::value_type>(ai)), perspective::Ability::kSee,
+                                    perspective::Effort::kNone);
+  // The cells the box covers, shrunk by a millimetre so that a box resting on a cell boundary (an
+  // object on a table top) does not claim the row of cells below it.
+  std::array<int, 3> lo{}, hi{};
+  const Vec3 eps = Vec3::Constant(1e-3);
+  if (!grid.cellOf(box.min + eps, lo) || !grid.cellOf(box.max - eps, hi)) return false;
+  int cells = 0, visible = 0;
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i) {
+        ++cells;
+        visible += seen.test(grid.index(i, j, k)) ? 1 : 0;
+      }
+  return cells > 0 && visible >= params_.beliefs.absence_view_fraction * cells;
+}
+
 void SituationAssessor::updateBeliefs(double t) {
   for (std::size_t ai = 0; ai < scene_.agents().size(); ++ai) {
     const world::Agent& ag = scene_.agents()[ai];
     if (!ag.isHuman()) continue;
     const std::vector<std::string> seen = perceivedBy(ai);
-    for (const world::Entity& ent : scene_.entities()) {
+    for (std::size_t ei = 0; ei < scene_.entities().size(); ++ei) {
+      const world::Entity& ent = scene_.entities()[ei];
       if (ent.kind == world::EntityKind::Agent) continue;
       const bool perceived = std::binary_search(seen.begin(), seen.end(), ent.name);
-      for (const std::string& pred : params_.belief_predicates) {
-        if (perceived) {
+      // Learning from absence: the agent looks at the place where it last perceived the object and
+      // the object is not there, so its location beliefs no longer hold (it now does not know).
+      const bool absent = !perceived && params_.beliefs.learn_from_absence && placeInView(ai, seen_box_[ai][ei]);
+      if (perceived) seen_box_[ai][ei] = geometry_->hull(EntityId(static_cast<EntityId::value_type>(ei))).box;
+      if (absent) seen_box_[ai][ei] = Aabb{};
+      for (const std::string& pred : params_.beliefs.predicates) {
+        if (perceived || absent) {
           std::vector<Assertion> now;
-          for (const Fact* f : store_.group(kRobotOwner, pred, ent.name))
-            now.push_back({ent.name, pred, f->key.target, f->key.part, f->value, f->confidence, f->details});
+          if (perceived)
+            for (const Fact* f : store_.group(kRobotOwner, pred, ent.name))
+              now.push_back({ent.name, pred, f->key.target, f->key.part, f->value, f->confidence, f->details});
           store_.replaceGroup(ag.name, pred, ent.name, now, t);
         }
         for (const Fact* f : store_.group(ag.name, pred, ent.name)) {
@@ -200,7 +231,7 @@ std::vector<Divergence> SituationAssessor::divergences() const {
     for (const world::Entity& ent : scene_.entities()) {
       if (ent.kind == world::EntityKind::Agent) continue;
       Divergence d{agent, ent.name, "", {}, {}, 0.0};
-      for (const std::string& pred : params_.belief_predicates) {
+      for (const std::string& pred : params_.beliefs.predicates) {
         for (const Fact* f : store_.group(agent, pred, ent.name)) {
           d.believed.push_back(factText(*f));
           d.last_seen = std::max(d.last_seen, f->last_seen);

@@ -22,8 +22,12 @@ nlohmann::json summary(std::vector<double> ms) {
       {"p50_ms", pct(0.5)}, {"p95_ms", pct(0.95)}, {"mean_ms", mean}, {"max_ms", ms.back()}, {"fps", 1000.0 / mean}};
 }
 
+double mean(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(std::max<std::size_t>(1, v.size()));
+}
+
 struct Run {
-  std::vector<double> total_ms, perspective_ms, cpu_ms;
+  std::vector<double> total_ms, perspective_ms, facts_ms, cpu_ms, facts_cpu_ms;
   std::map<std::string, std::string> facts;
   std::size_t changes = 0, events = 0;
 };
@@ -39,7 +43,9 @@ Run replay(const Scenario& s, bool from_scratch) {
     const FrameStats st = sa.step(frames[i], s.name + ".jsonl");
     r.total_ms.push_back(st.total_ms);
     r.perspective_ms.push_back(st.perspective_ms);
+    r.facts_ms.push_back(st.facts_ms);
     r.cpu_ms.push_back(st.cpu_ms);
+    r.facts_cpu_ms.push_back(st.facts_cpu_ms);
   }
   for (const auto& [k, f] : sa.store().current()) r.facts[k.owner + " " + k.text()] = valueText(f.value);
   r.changes = sa.store().changes().size();
@@ -61,6 +67,13 @@ nlohmann::json runSituationBenchmark(const SituationBenchRequest& req) {
                       {"incremental", summary(inc.total_ms)},
                       {"incremental_perspective", summary(inc.perspective_ms)},
                       {"incremental_cpu", summary(inc.cpu_ms)},
+                      // The situation side of a frame (detectors and beliefs, after the
+                      // perspective update), and its share of the frame.
+                      {"incremental_facts", summary(inc.facts_ms)},
+                      {"incremental_facts_cpu", summary(inc.facts_cpu_ms)},
+                      {"situation_share", mean(inc.facts_ms) / mean(inc.total_ms)},
+                      {"situation_share_cpu", mean(inc.facts_cpu_ms) / mean(inc.cpu_ms)},
+                      {"params", situationParamsJson(defaultSituationParams())},
                       {"facts", inc.facts.size()},
                       {"changes", inc.changes},
                       {"events", inc.events}};

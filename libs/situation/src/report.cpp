@@ -70,9 +70,13 @@ json factsReport(const SituationAssessor& sa, const ReportRequest& req) {
                    {"actual", d.actual},
                    {"last_seen", d.last_seen}});
   }
-  return {{"scene", sa.scene().name}, {"t", req.at ? *req.at : sa.time()},
-          {"facts", facts},           {"changes", changes},
-          {"events", events},         {"divergences", div}};
+  return {{"scene", sa.scene().name},
+          {"t", req.at ? *req.at : sa.time()},
+          {"facts", facts},
+          {"changes", changes},
+          {"events", events},
+          {"divergences", div},
+          {"params", situationParamsJson(sa.params())}};
 }
 
 std::string factsText(const json& r) {

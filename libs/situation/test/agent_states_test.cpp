@@ -170,5 +170,50 @@ agents:
   EXPECT_EQ(testing::valueOf(sa.store(), "human1", "hasHandMode", "", "right_hand"), "manipulation");
 }
 
+/// Issue 11: pointing is computed for any agent with an arm. The PR2 stretches its right arm
+/// straight ahead (its zero posture) towards a vase placed on that axis; a clock 30° off the axis
+/// is not pointed at, and the folded left arm points at nothing.
+TEST(Attention, RobotPointsWithAStretchedArmToo) {
+  const std::string head =
+      "name: robot-pointing\nworkspace: {min: [-1.5, -1.5, 0.0], max: [3.5, 1.5, 2.5], cell: 0.05}\n";
+  const std::string robot =
+      "agents:\n  - {id: pr2, type: robot, model: pr2, posture: rest, pose: {xyz: [0, 0, 0], rpy: [0, 0, 0]}}\n";
+  // Where the stretched arm points, from forward kinematics of the robot alone.
+  world::Scene probe = testing::sceneFromText(head + "objects: []\n" + robot);
+  const AgentId pr2 = *probe.findAgent("pr2");
+  for (const char* j : {"r_shoulder_pan", "r_shoulder_lift", "r_upper_arm_roll", "r_elbow_flex", "r_forearm_roll",
+                        "r_wrist_flex", "r_wrist_roll"})
+    probe.setAgentJoint(pr2, j, 0.0);
+  const auto& arm = probe.agent(pr2).model->semantics.arms[0];
+  const Vec3 sh = probe.agent(pr2).X_WL[arm.shoulder_link].translation();
+  const Vec3 hand = probe.agent(pr2).X_WL[arm.hand_link].translation();
+  const Vec3 axis = (hand - sh).normalized();
+  const Vec3 vase = sh + 2.5 * axis;
+  const double off = deg2rad(30);
+  const Vec3 clock = sh + 2.5 * Vec3(std::cos(off), std::sin(off), 0);
+  char objects[512];
+  std::snprintf(objects, sizeof objects,
+                "objects:\n  - {id: vase, type: object, shape: {box: [0.1, 0.1, 0.2]}, pose: {xyz: [%f, %f, %f]}}\n"
+                "  - {id: clock, type: object, shape: {box: [0.1, 0.1, 0.1]}, pose: {xyz: [%f, %f, %f]}}\n",
+                vase.x(), vase.y(), vase.z(), clock.x(), clock.y(), clock.z());
+  world::Scene scene = testing::sceneFromText(head + objects + robot);
+  SituationAssessor sa(scene, defaultSituationParams(), {false, false});
+  sa.start(0.0);
+  EXPECT_TRUE(sa.store().group(kRobotOwner, "isPointingAt", "pr2").empty());  // arms folded
+  world::WorldFrame f;
+  f.t = 0.1;
+  for (const char* j : {"r_shoulder_lift", "r_elbow_flex", "r_wrist_flex"}) f.joints["pr2"][j] = 0;
+  sa.step(f, "point.jsonl");
+  // The independent check: the shoulder→hand ray of the posed robot crosses the vase's box only.
+  const world::Agent& a = scene.agent(*scene.findAgent("pr2"));
+  const Vec3 p0 = a.X_WL[arm.shoulder_link].translation();
+  const Vec3 d = (a.X_WL[arm.hand_link].translation() - p0).normalized();
+  ASSERT_TRUE(testing::rayHitsBox(p0, d, scene.entityAabb(*scene.findEntity("vase"))));
+  ASSERT_FALSE(testing::rayHitsBox(p0, d, scene.entityAabb(*scene.findEntity("clock"))));
+  EXPECT_EQ(testing::valueOf(sa.store(), "pr2", "isPointingAt", "vase", "right_hand"), "true");
+  EXPECT_EQ(testing::valueOf(sa.store(), "pr2", "isPointingAt", "clock", "right_hand"), "");
+  EXPECT_EQ(sa.store().group(kRobotOwner, "isPointingAt", "pr2").size(), 1u);  // not the folded left arm
+}
+
 }  // namespace
 }  // namespace manava::situation

@@ -69,6 +69,43 @@ TEST(FactsCli, SallyAnneStreamReportsTheDivergenceAndAnswersAtT) {
   EXPECT_TRUE(on_table);
 }
 
+/// --params: the file's values are used and echoed; a bad file exits 2 naming file, line and key.
+TEST(FactsCli, ParamsFileIsUsedAndEchoed) {
+  const std::string dir = testing::TempDir();
+  const std::string good = dir + "facts_params_good.yaml", bad = dir + "facts_params_bad.yaml";
+  if (FILE* f = std::fopen(good.c_str(), "w")) {
+    std::fputs("motion:\n  t3: 0.5\nbeliefs:\n  learn_from_absence: false\n", f);
+    std::fclose(f);
+  }
+  if (FILE* f = std::fopen(bad.c_str(), "w")) {
+    std::fputs("motion:\n  t3: 0.5\nagents:\n  attention_foa_deg: 400\n", f);
+    std::fclose(f);
+  }
+  const std::string mug = kData + "/situation/attention-mug";
+  auto lookedAtMug = [](const nlohmann::json& j) {
+    for (const auto& c : j["changes"])
+      if (c["predicate"] == "isLookingAt" && c["target"] == "mug" && !c["new"].is_null()) return c["t"].get<double>();
+    return -1.0;
+  };
+  const CliRun def = facts(mug + ".yaml --stream " + mug + ".jsonl --json");
+  const CliRun fast = facts(mug + ".yaml --stream " + mug + ".jsonl --json --params " + good);
+  ASSERT_EQ(def.code, 0) << def.err;
+  ASSERT_EQ(fast.code, 0) << fast.err;
+  const auto jd = nlohmann::json::parse(def.out), jf = nlohmann::json::parse(fast.out);
+  EXPECT_DOUBLE_EQ(jd["params"]["motion"]["t3"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(jf["params"]["motion"]["t3"].get<double>(), 0.5);
+  EXPECT_EQ(jf["params"]["beliefs"]["learn_from_absence"], false);
+  EXPECT_EQ(jf["params"]["beliefs"]["predicates"], jd["params"]["beliefs"]["predicates"]);
+  // With half the window the gaze on the mug is asserted half a second earlier.
+  ASSERT_GT(lookedAtMug(jd), 0);
+  EXPECT_NEAR(lookedAtMug(jd) - lookedAtMug(jf), 0.5, 1e-9);
+  const CliRun r = facts(mug + ".yaml --json --params " + bad);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(bad + ":4"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("agents.attention_foa_deg"), std::string::npos) << r.err;
+}
+
 TEST(FactsCli, BadStreamsExitTwoNamingFileLineAndKeyWithNothingOnStdout) {
   const std::string scene = kData + "/scenes/table-two-humans-pr2.yaml";
   const std::vector<std::pair<std::string, std::string>> cases = {

@@ -105,6 +105,34 @@ TEST(Params, StrictReaderNamesKeyAndLine) {
   EXPECT_NE(msg("detectors: [objectStates, telepathy]\n").find("telepathy"), std::string::npos);
   EXPECT_EQ(msg("motion:\n  t2: 0.5\n"), "accepted");
   EXPECT_DOUBLE_EQ(defaultSituationParams().motion.t3, 1.0);
+  EXPECT_NE(msg("agents:\n  proxemics: {intimate: 2, personal: 1}\n").find("intimate <= personal"), std::string::npos);
+  EXPECT_NE(msg("beliefs:\n  absence_view_fraction: 0\n").find("beliefs.absence_view_fraction"), std::string::npos);
+  EXPECT_NE(msg("beliefs:\n  predicates: isOn\n").find("a list"), std::string::npos);
+}
+
+/// The JSON echo (file units: degrees) read back as a params file gives the same parameters, and
+/// the defaults file holds exactly the defaults of the structs (the file cites the sources).
+TEST(Params, EchoReadsBackAsTheSameParams) {
+  SituationParams p = defaultSituationParams();
+  p.motion.t3 = 0.7;
+  p.motion.thresholds.head_orientation = deg2rad(0.5);
+  p.agents.proxemics.social = 3.0;
+  p.beliefs.predicates = {"isOn"};
+  p.detectors = {"objectStates", "attention"};
+  const auto file = std::filesystem::temp_directory_path() / "manava_situation_echo.yaml";
+  std::ofstream(file) << situationParamsJson(p).dump(2);
+  const SituationParams q = loadSituationParams(file);
+  EXPECT_EQ(situationParamsJson(q), situationParamsJson(p));
+  EXPECT_NEAR(q.motion.thresholds.head_orientation, deg2rad(0.5), 1e-12);
+  EXPECT_TRUE(q.validate().empty());
+  EXPECT_EQ(situationParamsJson(defaultSituationParams()), situationParamsJson(SituationParams{}));
+  SituationParams bad;
+  bad.agents.proxemics.intimate = 5.0;
+  bad.motion.t2 = -1;
+  const auto v = bad.validate();
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_NE(v[0].find("motion.t2"), std::string::npos) << v[0];
+  EXPECT_NE(v[1].find("agents.proxemics"), std::string::npos) << v[1];
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Helpers of the situation tests: scenes from text, fact lookups.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -33,6 +35,29 @@ inline std::string valueOf(const FactStore& s, const std::string& subject, const
                            const std::string& target = "", const std::string& part = "") {
   const Fact* f = s.find(FactKey{kRobotOwner, subject, predicate, target, part});
   return f ? valueText(f->value) : "";
+}
+
+/// Slab test: does the ray p + s·d (s > 0) cross the box? An independent check of gaze and
+/// pointing facts (the detectors use angular cones instead).
+inline bool rayHitsBox(const Vec3& p, const Vec3& d, const Aabb& b) {
+  double lo = 0, hi = 1e9;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-12) {
+      if (p[k] < b.min[k] || p[k] > b.max[k]) return false;
+      continue;
+    }
+    double t0 = (b.min[k] - p[k]) / d[k], t1 = (b.max[k] - p[k]) / d[k];
+    if (t0 > t1) std::swap(t0, t1);
+    lo = std::max(lo, t0);
+    hi = std::min(hi, t1);
+  }
+  return lo <= hi;
+}
+
+/// Distance from point q to the ray p + s·d (s >= 0, d unit).
+inline double rayDistance(const Vec3& p, const Vec3& d, const Vec3& q) {
+  const double s = std::max(0.0, (q - p).dot(d));
+  return (p + s * d - q).norm();
 }
 
 }  // namespace manava::situation::testing

@@ -131,7 +131,7 @@ class Proxemics final : public Detector {
     bool any = c.full;
     for (const auto& a : ag) any = any || c.changed[a.entity.value()];
     if (!any) return;
-    const auto& p = c.params.agents;
+    const auto& p = c.params.agents.proxemics;
     for (const auto& a : ag) {
       std::vector<Assertion> facts;
       for (const auto& b : ag) {

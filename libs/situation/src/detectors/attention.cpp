@@ -1,10 +1,12 @@
 // Attention (§5.4.3, A23, ambiguity 28): isLookingAt — the entity in the head's focus-of-attention
-// cone nearest to its axis, asserted once it stayed the best one for t3 and dropped after t2 with
-// none; isPointingAt — with a stretched arm in manipulation mode, the entity nearest to the
+// cone nearest to its axis (an agent by its eye point: looking someone in the face counts),
+// asserted once it stayed the best one for t3 and dropped after t2 with none; isPointingAt — for every agent with an
+// arm (people and robots alike), with a stretched, empty arm in manipulation mode, the entity nearest to the
 // shoulder→hand axis within the pointing tolerance.
 #include <cmath>
 
 #include "common.h"
+#include "manava/situation/attention_behaviour.h"
 
 namespace manava::situation::detail {
 namespace {
@@ -27,7 +29,7 @@ class Attention final : public Detector {
       if (!c.anyChanged() && !g.has_pending) continue;
       const world::Agent& a = s.agents()[ai];
       look(c, a, g, out);
-      if (a.isHuman()) point(c, a, out);  // a gesture of people; a robot's stretched arm is not one
+      point(c, a, out);  // every agent with an arm: a robot pointing for a person reads the same way
     }
   }
 
@@ -40,7 +42,11 @@ class Attention final : public Detector {
     for (std::size_t i = 0; i < c.scene.entities().size(); ++i) {
       const EntityId e = entityId(i);
       if (e == a.entity) continue;
-      const Vec3 p = X_WE.inverse() * c.geometry.hull(e).box.center();
+      // An agent is looked at in the face (its eye point), anything else at its box centre.
+      const world::Entity& ent = c.scene.entity(e);
+      const bool face = ent.kind == world::EntityKind::Agent && c.scene.agent(ent.agent).model->semantics.eye_link >= 0;
+      const Vec3 p =
+          X_WE.inverse() * (face ? eyePose(c.scene.agent(ent.agent)).translation() : c.geometry.hull(e).box.center());
       if (p.x() <= 0 || p.norm() > range) continue;
       const double az = std::atan2(p.y(), p.x()), el = std::atan2(p.z(), p.head<2>().norm());
       const double off = std::acos(std::clamp(p.x() / p.norm(), -1.0, 1.0));
@@ -56,7 +62,7 @@ class Attention final : public Detector {
   void look(const FrameContext& c, const world::Agent& a, Gaze& g, FactWriter& out) const {
     const auto& sem = a.model->semantics;
     if (sem.eye_link < 0) return;
-    const Pose X_WE = a.X_WL.at(sem.eye_link) * sem.X_LE;
+    const Pose X_WE = eyePose(a);
     const double half = 0.5 * deg2rad(c.params.agents.attention_foa_deg);
     const std::string now = best(c, a, X_WE, half, 0.75 * half, c.params.agents.attention_range, true);
     if (now == g.asserted) {

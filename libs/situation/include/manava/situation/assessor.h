@@ -33,7 +33,9 @@ struct FrameStats {
   int groups_recomputed = 0;  ///< fact groups the detectors recomputed
   int fact_changes = 0;
   double perspective_ms = 0.0, facts_ms = 0.0, total_ms = 0.0;  ///< wall clock
-  double cpu_ms = 0.0;  ///< this thread's CPU time for the frame (what one dedicated core would take)
+  double cpu_ms = 0.0;              ///< this thread's CPU time for the frame (what one dedicated core would take)
+  double perspective_cpu_ms = 0.0;  ///< of cpu_ms: applying the frame and the perspective update
+  double facts_cpu_ms = 0.0;        ///< of cpu_ms: the situation side (detectors, beliefs)
 };
 
 /// A false belief: what `agent` believes about `subject` (the belief predicates) differs from the
@@ -61,6 +63,7 @@ class SituationAssessor {
 
   const FactStore& store() const { return store_; }
   const world::Scene& scene() const { return scene_; }
+  const SituationParams& params() const { return params_; }
   const perspective::PerspectiveEngine* engine() const { return engine_.get(); }
   /// Agents that hold beliefs (every human).
   std::vector<std::string> believers() const;
@@ -71,6 +74,8 @@ class SituationAssessor {
   FrameStats assess(double t, bool full, const std::vector<char>& changed, bool perspective_updated);
   void updateBeliefs(double t);
   std::vector<std::string> perceivedBy(std::size_t agent) const;
+  /// Does the agent see (No_Effort) at least absence_view_fraction of the cells of `box`?
+  bool placeInView(std::size_t agent, const Aabb& box) const;
 
   world::Scene& scene_;
   SituationParams params_;
@@ -83,6 +88,7 @@ class SituationAssessor {
   std::vector<Eigen::VectorXd> last_q_;
   std::vector<Pose> last_base_;
   std::vector<std::vector<std::string>> touched_before_;  ///< per agent: what its hands touched last frame
+  std::vector<std::vector<Aabb>> seen_box_;  ///< per agent, per entity: where it last perceived it (empty: nowhere)
   double t_ = 0.0;
   bool started_ = false;
 };

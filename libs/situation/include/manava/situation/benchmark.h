@@ -16,8 +16,9 @@ struct SituationBenchRequest {
 
 /// JSON: frames; incremental / reference per-frame wall time {p50_ms, p95_ms, mean_ms, max_ms, fps},
 /// the same for the thread's CPU time (incremental_cpu / reference_cpu: one dedicated core, what
-/// matters on a shared machine) and the perspective share; ratio and cpu_ratio (reference mean /
-/// incremental mean); same_facts (final fact sets equal); facts, changes, events.
+/// matters on a shared machine) and the perspective share; incremental_facts(_cpu) and
+/// situation_share(_cpu): the situation side of a frame (detectors, beliefs) and its fraction; ratio and cpu_ratio
+/// (reference mean / incremental mean); same_facts (final fact sets equal); facts, changes, events.
 nlohmann::json runSituationBenchmark(const SituationBenchRequest& req = {});
 
 }  // namespace manava::situation
