@@ -13,7 +13,7 @@ set(MANAVA_INSTALL_PYTHONDIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSIO
 
 file(GLOB MANAVA_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # Bindings of a layer that is not built (MANAVA_SKIP_LAYERS) are left out with it.
-foreach(layer perspective navigation guide)
+foreach(layer perspective situation affordance manipulation navigation guide)
   if(NOT TARGET manava_${layer})
     list(REMOVE_ITEM MANAVA_PY_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/bind_${layer}.cpp)
   endif()
@@ -21,7 +21,7 @@ endforeach()
 pybind11_add_module(_manava MODULE NO_EXTRAS ${MANAVA_PY_SOURCES})
 target_compile_options(_manava PRIVATE ${MANAVA_WARNINGS})
 target_link_libraries(_manava PRIVATE manava::core nlohmann_json::nlohmann_json)
-foreach(layer world perspective navigation guide)
+foreach(layer world perspective situation affordance manipulation navigation guide)
   if(TARGET manava_${layer})
     target_link_libraries(_manava PRIVATE manava::${layer})
     string(TOUPPER ${layer} LAYER_UP)

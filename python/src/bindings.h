@@ -34,5 +34,8 @@ void bindWorld(py::module_& m);
 void bindPerspective(py::module_& m);
 void bindNavigation(py::module_& m);
 void bindGuide(py::module_& m);
+void bindSituation(py::module_& m);
+void bindAffordance(py::module_& m);
+void bindManipulation(py::module_& m);
 
 }  // namespace manava::python

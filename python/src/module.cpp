@@ -142,7 +142,9 @@ void bindWorld(py::module_& m) {
 
 PYBIND11_MODULE(_manava, m) {
   namespace py = pybind11;
-  m.doc() = "manava: socially intelligent robot reasoning (perspective, navigation, guide)";
+  m.doc() =
+      "manava: socially intelligent robot reasoning (perspective, situation, affordance, manipulation, navigation, "
+      "guide)";
   m.attr("__version__") = manava::kVersion;
   static py::exception<manava::InputError> input_error(m, "InputError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
@@ -167,5 +169,14 @@ PYBIND11_MODULE(_manava, m) {
 #endif
 #ifdef MANAVA_HAS_GUIDE
   manava::python::bindGuide(m);
+#endif
+#ifdef MANAVA_HAS_SITUATION
+  manava::python::bindSituation(m);
+#endif
+#ifdef MANAVA_HAS_AFFORDANCE
+  manava::python::bindAffordance(m);
+#endif
+#ifdef MANAVA_HAS_MANIPULATION
+  manava::python::bindManipulation(m);
 #endif
 }
