@@ -2,13 +2,17 @@
 //  [--max-effort AGENT=LEVEL]... [--criterion balance|min-target|min-performer] [--json]`:
 // candidate places of an agent–agent task at the least feasible efforts (thesis §5.2.4, §5.3).
 // `manava affordances SCENE --agent ID [--json]`: that agent's agent–object, object–agent and
-// agent–location affordances with their least efforts. Keys: docs/affordance.md.
+// agent–location affordances with their least efforts, and its facts (canTake, canGive…) as the
+// situation layer states them. `manava affordances SCENE --facts [--object ID] [--json]`: the facts
+// of every agent. Keys: docs/affordance.md.
 #include <cstdio>
 
 #include "command.h"
+#include "manava/affordance/affordance_facts.h"
 #include "manava/affordance/agent_affordances.h"
 #include "manava/affordance/report.h"
 #include "manava/core/file_io.h"
+#include "manava/situation/report.h"
 #include "manava/world/scene_loader.h"
 
 namespace manava::cli {
@@ -43,6 +47,8 @@ void applyCap(const world::Scene& scene, const perspective::EffortHierarchy& h, 
   caps[a.value()] = perspective::EffortCapLevels{e, e};
 }
 
+std::optional<EntityId> objectArg(const world::Scene& scene, const std::string& file, const std::string& object);
+
 int runTask(const world::Scene& scene, const std::string& file, const std::string& task, const std::string& performer,
             const std::string& target, const std::string& object, const std::vector<std::string>& max_effort,
             const std::string& criterion, bool json) {
@@ -58,12 +64,7 @@ int runTask(const world::Scene& scene, const std::string& file, const std::strin
         InputIssue{{file, 0, 0}, "--criterion", "balance, min-target or min-performer", "'" + criterion + "'"});
   affordance::TaskQuery q{task, agentArg(scene, file, "--performer", performer),
                           agentArg(scene, file, "--target", target), std::nullopt};
-  if (!object.empty()) {
-    const auto o = scene.findEntity(object);
-    if (!o || scene.entity(*o).kind == world::EntityKind::Agent)
-      throw InputError(InputIssue{{file, 0, 0}, "--object", "an object id of the scene", "'" + object + "'"});
-    q.object = *o;
-  }
+  q.object = objectArg(scene, file, object);
   perspective::PerspectiveEngine engine(scene);
   std::map<std::size_t, perspective::EffortCapLevels> caps;
   for (std::size_t i = 0; i < scene.agents().size(); ++i)
@@ -95,20 +96,75 @@ int runTask(const world::Scene& scene, const std::string& file, const std::strin
   return hasSolution(r.outcome.status) ? 0 : 1;
 }
 
-int runAgent(const world::Scene& scene, const std::string& file, const std::string& agent, bool json) {
+std::optional<EntityId> objectArg(const world::Scene& scene, const std::string& file, const std::string& object) {
+  if (object.empty()) return std::nullopt;
+  const auto o = scene.findEntity(object);
+  if (!o || scene.entity(*o).kind == world::EntityKind::Agent)
+    throw InputError(InputIssue{{file, 0, 0}, "--object", "an object id of the scene", "'" + object + "'"});
+  return *o;
+}
+
+// The facts of the groups, as the situation layer prints them (docs/facts.md), stored at t = 0.
+nlohmann::json factsJson(const std::vector<affordance::FactGroup>& groups) {
+  situation::FactStore store;
+  affordance::writeFacts(store, groups, 0.0);
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [key, f] : store.current()) out.push_back(situation::factJson(f));
+  return out;
+}
+
+void printFacts(const nlohmann::json& facts) {
+  for (const auto& f : facts)
+    std::printf("  %s(%s, %s) = %s%s\n", f["predicate"].get<std::string>().c_str(),
+                f["subject"].get<std::string>().c_str(),
+                f["target"].is_null() ? "" : f["target"].get<std::string>().c_str(), f["value"].dump().c_str(),
+                f.contains("details") ? ("  " + f["details"].dump()).c_str() : "");
+}
+
+int runAgent(const world::Scene& scene, const std::string& file, const std::string& agent, const std::string& object,
+             bool json) {
   const AgentId a = agentArg(scene, file, "--agent", agent);
+  const auto task_object = objectArg(scene, file, object);
   perspective::PerspectiveEngine engine(scene);
   engine.computeAll();
   affordance::ObjectDatabase db(affordance::defaultCacheDir(), dataDir(),
                                 affordance::loadGraspParams(dataDir() / "affordance" / "grasps.yaml"));
   const affordance::AgentAffordances aff = affordance::agentAffordances(
       engine, db, a, affordance::loadAffordanceParams(dataDir() / "affordance" / "affordances.yaml"));
-  const nlohmann::json j = affordance::agentAffordancesJson(aff, engine);
+  affordance::TaskEvaluator ev(engine, affordance::defaultTaskLibrary(),
+                               affordance::loadTaskParams(dataDir() / "affordance" / "tasks.yaml"));
+  std::vector<affordance::FactGroup> groups = affordance::agentFacts(aff, engine);
+  for (auto& g : affordance::taskFacts(ev, engine, a, {task_object})) groups.push_back(std::move(g));
+  nlohmann::json j = affordance::agentAffordancesJson(aff, engine);
+  j["facts"] = factsJson(groups);
   if (json) {
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
-  std::printf("%s\n", j.dump(1).c_str());
+  nlohmann::json shown = j;
+  shown.erase("facts");
+  std::printf("%s\nfacts:\n", shown.dump(1).c_str());
+  printFacts(j["facts"]);
+  return 0;
+}
+
+int runFacts(const world::Scene& scene, const std::string& file, const std::string& object, bool json) {
+  const auto task_object = objectArg(scene, file, object);
+  perspective::PerspectiveEngine engine(scene);
+  engine.computeAll();
+  affordance::ObjectDatabase db(affordance::defaultCacheDir(), dataDir(),
+                                affordance::loadGraspParams(dataDir() / "affordance" / "grasps.yaml"));
+  affordance::TaskEvaluator ev(engine, affordance::defaultTaskLibrary(),
+                               affordance::loadTaskParams(dataDir() / "affordance" / "tasks.yaml"));
+  const auto groups = affordance::affordanceFacts(
+      engine, db, affordance::loadAffordanceParams(dataDir() / "affordance" / "affordances.yaml"), ev, {task_object});
+  const nlohmann::json facts = factsJson(groups);
+  if (json) {
+    std::printf("%s\n", nlohmann::json{{"scene", scene.name}, {"facts", facts}}.dump(2).c_str());
+    return 0;
+  }
+  std::printf("%s: %zu affordance facts\n", scene.name.c_str(), facts.size());
+  printFacts(facts);
   return 0;
 }
 
@@ -122,23 +178,29 @@ Runner setupAffordances(CLI::App& sub) {
   auto max_effort = std::make_shared<std::vector<std::string>>();
   auto criterion = std::make_shared<std::string>("min-target");
   auto json = std::make_shared<bool>(false);
+  auto facts = std::make_shared<bool>(false);
   sub.add_option("SCENE", *file, "scene YAML")->required();
   sub.add_option("--task", *task, "give, show, hide, make-accessible, put-away or hide-away");
   sub.add_option("--performer", *performer, "agent performing the task");
   sub.add_option("--target", *target, "agent the task is for");
-  sub.add_option("--object", *object, "object of the task (maps grow/shrink by its size)");
+  sub.add_option("--object", *object, "object of the task(s) (maps grow/shrink by its size)");
   sub.add_option("--agent", *agent, "list this agent's agent-object, object-agent and agent-location affordances");
   sub.add_option("--max-effort", *max_effort, "AGENT=LEVEL cap (repeatable; overrides the scene's max_effort)");
   sub.add_option("--criterion", *criterion, "effort loop: balance, min-target (default) or min-performer");
+  sub.add_flag("--facts", *facts, "every agent's affordance facts (canTake, canGive…; docs/affordance.md \"Facts\")");
   sub.add_flag("--json", *json, "JSON output (docs/affordance.md)");
   return [=]() {
-    if (task->empty() == agent->empty())
-      throw InputError(
-          InputIssue{{*file, 0, 0}, "--task/--agent", "exactly one of --task or --agent", "both or neither"});
+    const int modes = !task->empty() + !agent->empty() + *facts;
+    if (modes != 1)
+      throw InputError(InputIssue{{*file, 0, 0},
+                                  "--task/--agent/--facts",
+                                  "exactly one of --task, --agent or --facts",
+                                  modes ? "more than one" : "none"});
     if (!task->empty() && (performer->empty() || target->empty()))
       throw InputError(InputIssue{{*file, 0, 0}, "--performer/--target", "both with --task", "missing"});
     const world::Scene scene = world::loadScene(*file);
-    if (!agent->empty()) return runAgent(scene, *file, *agent, *json);
+    if (*facts) return runFacts(scene, *file, *object, *json);
+    if (!agent->empty()) return runAgent(scene, *file, *agent, *object, *json);
     return runTask(scene, *file, *task, *performer, *target, *object, *max_effort, *criterion, *json);
   };
 }

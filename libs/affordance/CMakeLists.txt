@@ -4,14 +4,14 @@
 file(GLOB AFFORDANCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 manava_library(affordance
   SOURCES ${AFFORDANCE_SOURCES}
-  PUBLIC_DEPS manava::perspective manava::world manava::core nlohmann_json::nlohmann_json
+  PUBLIC_DEPS manava::situation manava::perspective manava::world manava::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt fcl embree)
 
 manava_test(affordance_test
   SOURCES test/object_database_test.cpp
   DEPS manava::affordance)
 manava_test(affordance_tasks_test
-  SOURCES test/tasks_test.cpp test/agent_affordances_test.cpp
+  SOURCES test/tasks_test.cpp test/agent_affordances_test.cpp test/facts_test.cpp
   DEPS manava::affordance
   LABELS scenario)
 manava_test(affordance_cli_test

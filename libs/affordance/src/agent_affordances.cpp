@@ -1,11 +1,13 @@
 // Agent–object, object–agent and agent–location affordances (A15–A17).
 #include "manava/affordance/agent_affordances.h"
 
+#include <algorithm>
 #include <cmath>
 #include <queue>
 
 #include "manava/core/yaml_input.h"
 #include "manava/perspective/workspace_grid.h"
+#include "manava/situation/scene_geometry.h"
 
 namespace manava::affordance {
 
@@ -131,15 +133,85 @@ std::optional<double> floorPath(const perspective::PerspectiveEngine& e, AgentId
   return std::nullopt;
 }
 
+std::vector<std::optional<Hold>> heldObjects(const world::Scene& scene) {
+  const situation::SituationParams& sp = situation::defaultSituationParams();
+  const situation::SceneGeometry geom(scene, sp);
+  std::vector<std::optional<Hold>> held(scene.entities().size());
+  for (std::size_t k = 0; k < scene.entities().size(); ++k) {
+    if (scene.entities()[k].kind == world::EntityKind::Agent) continue;
+    const EntityId o(static_cast<std::uint32_t>(k));
+    // The same rule as situation's isInHandOf: resting on nothing (no support within on_gap below,
+    // not on the floor) and touching a hand.
+    const situation::SweepHit down = geom.sweepDown(o);
+    const bool on = down.entity.valid() && down.gap <= sp.objects.on_gap;
+    const double floor_gap = geom.hull(o).box.min.z() - sp.objects.floor_height;
+    const bool on_floor =
+        !on && floor_gap <= sp.objects.on_gap && (!down.entity.valid() || down.gap >= floor_gap - 1e-6);
+    if (on || on_floor) continue;
+    for (std::size_t a = 0; a < scene.agents().size() && !held[k]; ++a) {
+      const AgentId ag(static_cast<std::uint32_t>(a));
+      const auto& arms = scene.agent(ag).model->semantics.arms;
+      for (std::size_t arm = 0; arm < arms.size() && !held[k]; ++arm) {
+        const auto& touch = geom.contacts(ag, static_cast<int>(arm));
+        if (std::find(touch.begin(), touch.end(), o) != touch.end()) held[k] = Hold{ag, static_cast<int>(arm)};
+      }
+    }
+  }
+  return held;
+}
+
+int matchingHoldGrasp(const world::Scene& scene, const Hold& hold, EntityId object, const HandModel& hand,
+                      const ObjectProperties& props, double tolerance, double max_angle) {
+  const auto& holder = scene.agent(hold.agent);
+  const int link = holder.model->semantics.arms.at(static_cast<std::size_t>(hold.arm)).hand_link;
+  const Vec3 p_OH = scene.entity(object).X_WE.inverse() * holder.X_WL.at(static_cast<std::size_t>(link)).translation();
+  // The hand's actual approach: from its hand link towards the nearest object surface (the
+  // negative gradient of the distance to the shape; for meshes, towards the nearest point of the
+  // object's bounds). A grasp matches only if its approach is within `max_angle` of it, so a pinch
+  // whose palm face happens to lie near the palm but approaches from elsewhere is not taken.
+  const auto& ent = scene.entity(object);
+  const Pose X_WO = ent.X_WE;
+  Vec3 approach_O = Vec3::Zero();
+  const Vec3 p_WH = X_WO * p_OH;
+  if (std::isfinite(situation::primitiveDistance(ent.shape, X_WO, p_WH))) {
+    const double h = 1e-4;
+    Vec3 grad;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 dk = h * Vec3::Unit(k);
+      grad[k] = situation::primitiveDistance(ent.shape, X_WO, p_WH + dk) -
+                situation::primitiveDistance(ent.shape, X_WO, p_WH - dk);
+    }
+    approach_O = -(X_WO.linear().transpose() * grad);
+  } else {
+    const Aabb b = world::shapeAabb(ent.shape, Pose::Identity());
+    approach_O = p_OH.cwiseMax(b.min).cwiseMin(b.max) - p_OH;
+  }
+  if (approach_O.norm() < 1e-12) return -1;  // the hand link is inside the object
+  approach_O.normalize();
+  const double cos_max = std::cos(max_angle);
+  int best = -1;
+  double best_d = tolerance;
+  for (std::size_t g = 0; g < props.grasps.size(); ++g) {
+    const Grasp& gr = props.grasps[g];
+    if (gr.X_OG.linear().col(0).dot(approach_O) < cos_max) continue;
+    const double d = (handLinkPose(hand, gr).translation() - p_OH).norm();
+    if (d <= best_d) best = static_cast<int>(g), best_d = d;
+  }
+  return best;
+}
+
 namespace {
 
-// The first grasp (best quality first) whose hand boxes touch no other entity at the object's pose.
+// The first grasp (best quality first) accepted by `keep` whose hand boxes touch no other entity
+// (agents excepted) at the object's pose.
+template <class Keep>
 int graspInPlace(const perspective::PerspectiveEngine& e, const HandModel& hand, const ObjectProperties& props,
-                 EntityId object, std::map<std::size_t, std::unique_ptr<ObjectGeometry>>& geoms) {
+                 EntityId object, std::map<std::size_t, std::unique_ptr<ObjectGeometry>>& geoms, Keep&& keep) {
   const auto& scene = e.scene();
   const Pose X_WO = scene.entity(object).X_WE;
   for (std::size_t gi = 0; gi < props.grasps.size(); ++gi) {
     const Grasp& g = props.grasps[gi];
+    if (!keep(g)) continue;
     const auto boxes = handBoxes(hand, hand.modes.at(g.mode), g.opening, g.depth);
     Aabb hb;
     for (const auto& b : boxes)
@@ -172,6 +244,7 @@ AgentAffordances agentAffordances(const perspective::PerspectiveEngine& e, Objec
   out.agent = agent;
   const std::string hand = handNameOf(a);
   std::map<std::size_t, std::unique_ptr<ObjectGeometry>> geoms;
+  const std::vector<std::optional<Hold>> held = heldObjects(scene);
   for (EntityId obj : e.objects()) {
     const auto& ent = scene.entity(obj);
     ObjectAffordance oa;
@@ -183,19 +256,44 @@ AgentAffordances agentAffordances(const perspective::PerspectiveEngine& e, Objec
     oa.limit_kg = p.carry_limit_kg.count(model) ? p.carry_limit_kg.at(model) : 0.0;
     const bool seen = oa.see <= caps.see && oa.see <= Effort::kWholeBody;
     const bool reached = oa.reach <= caps.reach && oa.reach <= Effort::kWholeBody;
+    const std::optional<Hold>& hold = held[obj.value()];
+    const bool own_hand = hold && hold->agent == agent;
+    if (hold && !own_hand) oa.holder = hold->agent, oa.holder_arm = hold->arm;
+    const std::string holder_hand = oa.holder ? handNameOf(scene.agent(*oa.holder)) : "";
     if (!hand.empty() && ent.props.graspable) {
       const HandModel& hm = db.hand(hand);
       const auto& props = db.get(ent.shape, hand, scene.name + "." + ent.name);
       oa.grasps = static_cast<int>(props.grasps.size());
-      oa.grasp = graspInPlace(e, hm, props, obj, geoms);
+      if (!oa.holder) {
+        oa.grasp = graspInPlace(e, hm, props, obj, geoms, [](const Grasp&) { return true; });
+      } else if (!holder_hand.empty()) {
+        // Take from another agent's hand: a grasp of this hand simultaneously compatible (Eq. 7.5)
+        // with the holder's grasp that matches its hold, and free of everything but the agents.
+        const HandModel& hh = db.hand(holder_hand);
+        const auto& hprops = db.get(ent.shape, holder_hand, scene.name + "." + ent.name);
+        oa.holder_grasp = matchingHoldGrasp(scene, *hold, obj, hh, hprops, p.hold_match, p.hold_match_angle);
+        if (oa.holder_grasp >= 0) {
+          const Grasp& held_by = hprops.grasps[static_cast<std::size_t>(oa.holder_grasp)];
+          oa.grasp = graspInPlace(e, hm, props, obj, geoms,
+                                  [&](const Grasp& g) { return simultaneouslyCompatible(hh, held_by, hm, g); });
+        }
+      }
     }
-    oa.take = oa.grasp >= 0 && seen && reached;
-    if (hand.empty())
+    oa.take = oa.grasp >= 0 && seen && reached && !own_hand;
+    if (own_hand)
+      oa.why_not.push_back("already in the agent's own hand");
+    else if (hand.empty())
       oa.why_not.push_back("no hand model for this agent");
     else if (!ent.props.graspable)
       oa.why_not.push_back("not graspable");
     else if (oa.grasps == 0)
       oa.why_not.push_back("no grasp of the hand fits the object");
+    else if (oa.holder && holder_hand.empty())
+      oa.why_not.push_back("held by an agent without a hand model");
+    else if (oa.holder && oa.holder_grasp < 0)
+      oa.why_not.push_back("no grasp of the holder's hand matches its hold");
+    else if (oa.holder && oa.grasp < 0)
+      oa.why_not.push_back("no grasp compatible with the holder's grasp is free");
     else if (oa.grasp < 0)
       oa.why_not.push_back("every grasp collides at the object's place");
     if (!seen) oa.why_not.push_back("not visible within the see cap");
@@ -237,6 +335,7 @@ AgentAffordances agentAffordances(const perspective::PerspectiveEngine& e, Objec
       all.forEach([&](std::size_t idx) { mean += e.grid().center(idx); });
       mean /= static_cast<double>(all.count());
       LocationAffordance la;
+      la.entity = id;
       la.p_W = mean;
       la.point_to = lineFree(e, agent, mean);
       const Aabb box = scene.entityAabb(id);
@@ -273,6 +372,8 @@ nlohmann::json agentAffordancesJson(const AgentAffordances& a, const perspective
                   {"grasps", o.grasps},
                   {"weight_kg", o.weight_kg},
                   {"limit_kg", o.limit_kg},
+                  {"held_by", o.holder ? nlohmann::json(scene.agent(*o.holder).name) : nlohmann::json(nullptr)},
+                  {"holder_grasp", o.holder_grasp},
                   {"why_not", o.why_not}});
   auto& ps = j["places"] = nlohmann::json::array();
   for (const auto& p : a.places)
@@ -283,7 +384,8 @@ nlohmann::json agentAffordancesJson(const AgentAffordances& a, const perspective
   auto& ls = j["locations"] = nlohmann::json::array();
   for (const auto& l : a.locations) {
     auto r = [](double x) { return std::round(x * 1e4) / 1e4; };
-    ls.push_back({{"xyz", {r(l.p_W.x()), r(l.p_W.y()), r(l.p_W.z())}},
+    ls.push_back({{"id", scene.entity(l.entity).name},
+                  {"xyz", {r(l.p_W.x()), r(l.p_W.y()), r(l.p_W.z())}},
                   {"floor_xyz", {r(l.floor_W.x()), r(l.floor_W.y()), 0.0}},
                   {"move_to", l.move_to},
                   {"path_m", r(l.path_m)},

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "manava_build_paths.h"
 #include "manava_testing/run_command.h"
@@ -70,6 +71,39 @@ TEST(AffordanceCli, AgentListing) {
   EXPECT_EQ(j["agent"], "human1");
   EXPECT_FALSE(j["objects"].empty());
   EXPECT_FALSE(j["places"].empty());
+  // Its facts: a canTake per object it can take (value = the reach effort), task facts toward the others.
+  ASSERT_TRUE(j["facts"].is_array());
+  std::set<std::string> take, facts_take, predicates;
+  for (const auto& o : j["objects"])
+    if (o["take"].get<bool>()) take.insert(o["id"].get<std::string>() + "=" + o["efforts"]["reach"].get<std::string>());
+  for (const auto& f : j["facts"]) {
+    EXPECT_EQ(f["subject"], "human1");
+    EXPECT_EQ(f["owner"], "robot");
+    predicates.insert(f["predicate"].get<std::string>());
+    if (f["predicate"] == "canTake")
+      facts_take.insert(f["target"].get<std::string>() + "=" + f["value"].get<std::string>());
+  }
+  EXPECT_EQ(facts_take, take);
+  EXPECT_TRUE(predicates.count("canPutOnto")) << j["facts"].dump();
+}
+
+TEST(AffordanceCli, FactsOfEveryAgent) {
+  const CliRun r = run("affordances " + kDefault + " --facts --object bottle --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  std::set<std::string> subjects;
+  bool give = false;
+  for (const auto& f : j["facts"]) {
+    subjects.insert(f["subject"].get<std::string>());
+    if (f["predicate"] == "canGive") {
+      give = true;
+      EXPECT_TRUE(f["value"].is_string());
+      EXPECT_FALSE(f["details"].empty());
+    }
+  }
+  EXPECT_EQ(subjects, (std::set<std::string>{"human1", "human2", "pr2"}));
+  EXPECT_TRUE(give);
+  EXPECT_EQ(run("affordances " + kDefault + " --facts --agent pr2").code, 2);
 }
 
 TEST(AffordanceCli, GraspsJson) {

@@ -1,6 +1,6 @@
 // Agent–object (take, point, carry), object–agent (put-onto, put-into) and agent–location
 // (move-to, point-to) affordances (thesis §5.2.1–5.2.3, spec A15–A17), with least efforts from
-// the Mightability Analysis. Facts for the situation layer are a later, separate step.
+// the Mightability Analysis. affordance_facts.h turns them into situation facts.
 #pragma once
 
 #include <filesystem>
@@ -22,6 +22,10 @@ struct AffordanceParams {
   double footprint_human = 0.25;  ///< m, radius of the vertical cylinder standing for the agent (move-to)
   double footprint_robot = 0.35;
   double body_height = 1.8;  ///< m, the cylinder's height above the floor
+  /// m: a grasp of the holder's hand matches its hold when the grasp's hand link lies this close
+  /// to the holder's actual hand link (take from another agent's hand) [INTERP].
+  double hold_match = 0.05;
+  double hold_match_angle = deg2rad(45);  ///< rad: see matchingHoldGrasp [INTERP]
 };
 /// @throws InputError (file, line, key) for bad content.
 AffordanceParams loadAffordanceParams(const std::filesystem::path& file);
@@ -41,6 +45,13 @@ struct ObjectAffordance {
   bool carry = false;  ///< a grasp exists ∧ weight within the agent's limit
   double weight_kg = 0.0, limit_kg = 0.0;
   std::vector<std::string> why_not;  ///< one short reason per false affordance
+  /// Take from another agent's hand: the agent whose hand holds the object (situation's isInHandOf
+  /// rule: touching the hand, resting on nothing), its arm, and the holder's grasp that matches the
+  /// hold (index into the holder hand's grasp list, -1 when none matches). `grasp` is then a grasp
+  /// simultaneously compatible with it (Eq. 7.5).
+  std::optional<AgentId> holder;
+  int holder_arm = -1;
+  int holder_grasp = -1;
 };
 
 /// Object–agent: places an entity offers to the agent (A16).
@@ -54,6 +65,7 @@ struct PlaceAffordance {
 
 /// Agent–location (A17).
 struct LocationAffordance {
+  EntityId entity;              ///< the place entity the location belongs to
   Vec3 p_W = Vec3::Zero();      ///< point-to target
   Vec3 floor_W = Vec3::Zero();  ///< move-to target
   bool move_to = false;         ///< the agent's footprint is free there and a floor path exists
@@ -81,6 +93,21 @@ bool lineFree(const perspective::PerspectiveEngine& e, AgentId agent, const Vec3
 /// floor columns. @returns the path length, or nullopt when no collision-free path exists.
 std::optional<double> floorPath(const perspective::PerspectiveEngine& e, AgentId agent, const Vec3& goal_W,
                                 const AffordanceParams& p = {});
+
+/// An object in an agent's hand: who holds it, with which arm.
+struct Hold {
+  AgentId agent;
+  int arm = -1;
+};
+/// For each entity (index = EntityId value), the agent hand holding it, by the situation layer's
+/// isInHandOf rule (in contact with the hand, not on a support or the floor; defaults of
+/// data/situation/situation.yaml).
+std::vector<std::optional<Hold>> heldObjects(const world::Scene& scene);
+/// Index of the holder hand's grasp whose hand link lies nearest the holder's actual hand link in
+/// the object frame, within `tolerance` (m), among the grasps whose approach points from that hand
+/// link to the grasp centre within `max_angle` (rad); -1 when none.
+int matchingHoldGrasp(const world::Scene& scene, const Hold& hold, EntityId object, const HandModel& hand,
+                      const ObjectProperties& props, double tolerance, double max_angle);
 
 /// Everything above for one agent. `db` supplies the grasps (computed or cached).
 AgentAffordances agentAffordances(const perspective::PerspectiveEngine& e, ObjectDatabase& db, AgentId agent,
