@@ -37,8 +37,17 @@ std::string handNameOf(const world::Agent& agent) {
 
 Bitset placesFor(const perspective::PerspectiveEngine& e, AgentId agent, EntityId entity, bool into, Effort effort) {
   const auto& g = e.grid();
-  Bitset cells = into ? g.openSideCellsOf(entity) : g.supportCellsOf(entity);
-  cells &= e.map(agent, Ability::kReach, effort);
+  const Bitset& reach = e.map(agent, Ability::kReach, effort);
+  if (!into) return g.supportCellsOf(entity) & reach;
+  // Put-into releases the object at the opening: an open-side cell (the layer inside the rim) is a
+  // place when the hand reaches it or the cell just above it, where the opening's plane lies when
+  // the rim falls on a cell boundary (S11: a 0.35 m bin rim, cells centred 2.5 cm below it).
+  Bitset cells(g.cellCount());
+  const int top = g.dims()[2] - 1;
+  g.openSideCellsOf(entity).forEach([&](std::size_t c) {
+    const auto ijk = g.coords(c);
+    if (reach.test(c) || (ijk[2] < top && reach.test(g.index(ijk[0], ijk[1], ijk[2] + 1)))) cells.set(c);
+  });
   return cells;
 }
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "manava/core/file_io.h"
 #include "manava/world/scene_loader.h"
 #include "manava_build_paths.h"
 
@@ -51,8 +52,9 @@ const PlaceAffordance* placeOf(const AgentAffordances& a, EntityId e, bool into)
 
 std::filesystem::path cacheDir() { return std::filesystem::temp_directory_path() / "manava_affordance_agent_test"; }
 
-// The standing human of the scene is 0.35 m from the table edge (shoulder 0.7 m above its top): the
-// box top and the table top are detected as supports, reached with Arm_Torso (the thesis: Arm).
+// S10 (Fig. 5.4): the human seated in the middle of the table's side reaches, from where he is and
+// at Arm_Effort as the thesis, part of the table top and the top of the box: both are detected as
+// supports with put-onto places, each re-checked by arm-length geometry.
 TEST(ObjectAgent, S10BoxTopIsAPutOntoPlaceForTheMiddleHuman) {
   Fixture f("s10-fig5.4-put-onto.yaml");
   const AgentId human = *f.scene.findAgent("human");
@@ -62,9 +64,10 @@ TEST(ObjectAgent, S10BoxTopIsAPutOntoPlaceForTheMiddleHuman) {
   for (EntityId e : {box, table}) {
     const PlaceAffordance* p = placeOf(a, e, false);
     ASSERT_NE(p, nullptr) << f.scene.entity(e).name;
-    std::printf("S10 %s: %zu put-onto places at %s\n", f.scene.entity(e).name.c_str(), p->cells,
-                f.engine->hierarchy().name(Ability::kReach, p->effort).c_str());
-    EXPECT_LE(p->effort, Effort::kLimbTorso) << f.scene.entity(e).name;
+    std::printf("S10 %s: %zu put-onto places at %s of %zu support cells\n", f.scene.entity(e).name.c_str(), p->cells,
+                f.engine->hierarchy().name(Ability::kReach, p->effort).c_str(),
+                f.engine->grid().supportCellsOf(e).count());
+    EXPECT_EQ(p->effort, Effort::kLimb) << f.scene.entity(e).name;
     EXPECT_GT(p->cells, 0u);
     // Every place: a support cell of that entity, just above its top, within arm's length.
     const Aabb top = f.scene.entityAabb(e);
@@ -75,50 +78,49 @@ TEST(ObjectAgent, S10BoxTopIsAPutOntoPlaceForTheMiddleHuman) {
       EXPECT_TRUE(withinArmLength(*f.engine, human, p->effort, x));
     });
   }
+  // Only part of the table top (the thesis: "some part of the tabletop"): the far side is out of reach.
+  EXPECT_LT(placeOf(a, table, false)->cells, f.engine->grid().supportCellsOf(table).count() / 2);
   // The box is not a container: no put-into places.
   EXPECT_EQ(placeOf(a, box, true), nullptr);
 }
 
-// S11: the waste bin (0.35 m high, 0.3 m wide) is detected as a container (open-side cells at its
-// rim). The scene's standing human, 0.45 m from its rim with the shoulder 1.1 m above it, cannot
-// reach into it at any maintained effort — checked against the arm length from every swept
-// shoulder point. With the bin on the table top in front of the human it offers put-into places.
+// S11 (Fig. 5.5): the waste bin on the floor (0.35 m high, 0.3 m wide) is detected as a container
+// (open-side cells at its rim) and the human seated beside it puts something into it from where he
+// is, at Arm_Effort as the thesis, the bin where the scene has it. Every place lies over the bin's
+// opening and its release point within arm's length; none is reached standing at the same spot.
 TEST(ObjectAgent, S11TrashbinIsAContainerWithPutIntoPlaces) {
-  {
-    Fixture f("s11-fig5.5-trashbin.yaml");
-    const AgentId human = *f.scene.findAgent("human");
-    const EntityId bin = *f.scene.findEntity("trashbin");
-    ASSERT_TRUE(f.engine->grid().openSideCellsOf(bin).any());
-    ObjectDatabase db(cacheDir(), MANAVA_DATA_DIR);
-    const AgentAffordances a = agentAffordances(*f.engine, db, human);
-    const PlaceAffordance* into = placeOf(a, bin, true);
-    ASSERT_NE(into, nullptr);
-    EXPECT_EQ(into->cells, 0u);
-    f.engine->grid().openSideCellsOf(bin).forEach([&](std::size_t c) {
-      EXPECT_FALSE(withinArmLength(*f.engine, human, Effort::kWholeBody, f.engine->grid().center(c)));
-    });
-  }
-  world::Scene scene = world::loadScene(std::string(MANAVA_DATA_DIR) + "/scenes/s11-fig5.5-trashbin.yaml");
-  const EntityId bin = *scene.findEntity("trashbin");
-  const AgentId human = *scene.findAgent("human");
-  scene.setEntityPose(bin, makePose(Vec3(0.0, 0.8, 0.73)));
-  scene.setAgentBase(human, makePose(Vec3(0.55, 0.8, 0.0), Vec3(0, 0, kPi)));
-  perspective::PerspectiveEngine engine(scene);
-  engine.computeAll();
+  Fixture f("s11-fig5.5-trashbin.yaml");
+  const AgentId human = *f.scene.findAgent("human");
+  const EntityId bin = *f.scene.findEntity("trashbin");
+  ASSERT_TRUE(f.engine->grid().openSideCellsOf(bin).any());
   ObjectDatabase db(cacheDir(), MANAVA_DATA_DIR);
-  const AgentAffordances a = agentAffordances(engine, db, human);
+  const AgentAffordances a = agentAffordances(*f.engine, db, human);
   const PlaceAffordance* into = placeOf(a, bin, true);
   ASSERT_NE(into, nullptr);
-  std::printf("S11 (bin on the table): %zu put-into places at %s\n", into->cells,
-              engine.hierarchy().name(Ability::kReach, into->effort).c_str());
-  EXPECT_LE(into->effort, Effort::kLimbTorso);
+  std::printf("S11: %zu put-into places at %s of %zu open-side cells\n", into->cells,
+              f.engine->hierarchy().name(Ability::kReach, into->effort).c_str(),
+              f.engine->grid().openSideCellsOf(bin).count());
+  EXPECT_EQ(into->effort, Effort::kLimb);
   EXPECT_GT(into->cells, 0u);
-  const Aabb box = scene.entityAabb(bin);
+  const Aabb box = f.scene.entityAabb(bin);
   into->places.forEach([&](std::size_t c) {
-    const Vec3 x = engine.grid().center(c);
+    const Vec3 x = f.engine->grid().center(c);
     EXPECT_TRUE(x.x() > box.min.x() && x.x() < box.max.x() && x.y() > box.min.y() && x.y() < box.max.y());
-    EXPECT_TRUE(withinArmLength(engine, human, into->effort, x));
+    EXPECT_TRUE(f.engine->grid().openSideCellsOf(bin).test(c));
+    // Released at the opening: the cell or the one above it (the rim plane) within arm's length.
+    EXPECT_TRUE(withinArmLength(*f.engine, human, into->effort, x) ||
+                withinArmLength(*f.engine, human, into->effort, x + Vec3(0, 0, f.engine->grid().cell())));
   });
+  // The same human standing there: his shoulder is 1.1 m above the rim, no opening cell is within
+  // his arm's length at Arm_Effort (why the scene seats him).
+  std::string text = readTextFile(std::string(MANAVA_DATA_DIR) + "/scenes/s11-fig5.5-trashbin.yaml");
+  const auto at = text.find("posture: sitting");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 16, "posture: standing");
+  world::Scene standing = world::parseScene(text, "s11-standing.yaml", std::string(MANAVA_DATA_DIR) + "/scenes");
+  perspective::PerspectiveEngine se(standing);
+  se.computeAll();
+  EXPECT_FALSE(placesFor(se, human, bin, true, Effort::kLimb).any());
 }
 
 TEST(AgentObject, TakePointCarryOnTheDefaultScene) {

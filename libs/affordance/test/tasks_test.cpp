@@ -285,6 +285,36 @@ TEST(Tasks, S13CandidateCountsAreFarBelowTheGrid) {
   EXPECT_LT(n["hide"], n["show"]);
 }
 
+// S13 counts at every (performer step, target step): the explanation of the gap to Fig. 5.9 in
+// bench/RESULTS.md ("Issue 12"). Cooperative sets only grow with either agent's effort; hide (the
+// target must not see) only shrinks as the target's see map grows. Every count equals the per-cell
+// scalar evaluation.
+TEST(Tasks, S13CountsOverTheEffortSteps) {
+  Fixture& f = s13();
+  TaskEvaluator ev(*f.engine);
+  for (const char* task : {"make-accessible", "give", "show", "hide"}) {
+    const TaskQuery q{task, f.agent("hrp2"), f.agent("human"), f.entity("bottle")};
+    std::printf("S13 %-16s rows: HRP2 step 0..3, columns: human step 0..3\n", task);
+    std::array<std::array<std::size_t, 4>, 4> n{};
+    for (int a = 0; a < 4; ++a) {
+      std::printf("   ");
+      for (int b = 0; b < 4; ++b) {
+        n[a][b] = ev.evaluate(q, effortsAtStep(a), effortsAtStep(b), false).cells.count();
+        EXPECT_EQ(n[a][b], ev.scalarCount(q, effortsAtStep(a), effortsAtStep(b))) << task << a << b;
+        std::printf(" %6zu", n[a][b]);
+      }
+      std::printf("\n");
+    }
+    const bool competitive = std::string(task) == "hide";
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        if (a > 0) EXPECT_GE(n[a][b], n[a - 1][b]) << task << " performer step " << a;
+        if (b > 0 && !competitive) EXPECT_GE(n[a][b], n[a][b - 1]) << task << " target step " << b;
+        if (b > 0 && competitive) EXPECT_LE(n[a][b], n[a][b - 1]) << task << " target step " << b;
+      }
+  }
+}
+
 // S1: across the table the seated human at Arm and HRP2 (up to Arm_Torso) share no place on the
 // table; the loop raises the human's effort and finds one once the cap allows the torso.
 TEST(Tasks, NoSolutionAtLowCapsBecomesSolvableWhenTheTargetCapIsRaised) {

@@ -82,7 +82,8 @@ struct AgentAffordances {
   std::vector<LocationAffordance> locations;
 };
 
-/// Put-onto / put-into places of `entity` for `agent` at exactly `effort` (cumulative reach map).
+/// Put-onto / put-into places of `entity` for `agent` at `effort` (cumulative reach map): support
+/// cells reached; open-side cells reached or whose cell above (the opening's release point) is.
 Bitset placesFor(const perspective::PerspectiveEngine& e, AgentId agent, EntityId entity, bool into,
                  perspective::Effort effort);
 /// Whether the straight line from any shoulder of the agent (current state) to p crosses no cell
