@@ -9,7 +9,8 @@ search:
   max_grasps: 80             # grasps kept per object and hand (gpReduce_grasp_list_size)
 ik:
   restarts: 8                # random restarts after the seeded attempt (original: up to 3000 tries, time-bounded here)
-  iterations: 80             # Levenberg-Marquardt iterations per attempt (KDL ChainIkSolverPos_LMA)
+  iterations: 80             # solver iterations per attempt
+  solver: lma                # lma: KDL ChainIkSolverPos_LMA; nr-jl: ChainIkSolverPos_NR_JL (docs/manipulation.md "IK")
   tolerance: 0.002           # position error accepted (m); orientation error < tolerance rad
   budget_ms: 100              # safety cap per IK query; the attempt count is the real limit (a cut by time is not reproducible)
 motion:

@@ -8,7 +8,12 @@ file(GLOB MANIPULATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 manava_library(manipulation
   SOURCES ${MANIPULATION_SOURCES}
   PUBLIC_DEPS manava::perspective manava::world manava::core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS fmt::fmt orocos-kdl ${MANAVA_OMPL_LIBRARY} yaml-cpp)
+  PRIVATE_DEPS fmt::fmt orocos-kdl ${MANAVA_OMPL_LIBRARY} yaml-cpp ${CMAKE_DL_LIBS})
+# liborocos-kdl first in the load order of every binary that links the planner: libompl exports
+# its own (older-Eigen) Eigen::JacobiSVD<MatrixXd>::allocate, and the first library in the order
+# serves KDL's calls too; KDL's LMA IK then aborts (arm_kinematics.cpp, docs/manipulation.md "IK").
+# Link options precede the objects and libraries on the link line, hence --no-as-needed.
+target_link_options(manava_manipulation INTERFACE "LINKER:--push-state,--no-as-needed" "-lorocos-kdl" "LINKER:--pop-state")
 target_include_directories(manava_manipulation SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 
 manava_test(manipulation_test

@@ -1,11 +1,14 @@
 #include "manava/manipulation/arm_kinematics.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
-#include <cstdio>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
+#include <string>
 
 namespace manava::manipulation {
 namespace {
@@ -35,17 +38,51 @@ Pose jointMotion(const world::Joint& j, double v) {
   return M;
 }
 
+// KDL's LMA solver keeps an Eigen::JacobiSVD<MatrixXd> whose allocate() is a weak, exported
+// template instance. Debian's libompl exports the same symbol, compiled against an older Eigen
+// whose SVDBase has no m_info member: its allocate() writes the computeU/V flags 4 bytes lower.
+// Whichever library comes first in a binary's load order wins every call; where libompl wins,
+// KDL reads computeThinU == false and its Eigen assertion aborts (docs/manipulation.md "IK").
+// The link options of this library put liborocos-kdl first; this checks the outcome at run time.
+constexpr const char* kSvdAllocate = "_ZN5Eigen9JacobiSVDINS_6MatrixIdLin1ELin1ELi0ELin1ELin1EEELi2EE8allocateEllj";
+
+std::string resolveKdlSvd() {
+  void* sym = dlsym(RTLD_DEFAULT, kSvdAllocate);
+  if (!sym) return "";  // not exported by anyone: each user binds its own copy
+  Dl_info info{};
+  if (!dladdr(sym, &info) || !info.dli_fname) return "?";
+  return info.dli_fname;
+}
+
 }  // namespace
+
+bool kdlLmaSafe() {
+  static const bool safe = [] {
+    const std::string lib = resolveKdlSvd();
+    return lib.empty() || lib.find("orocos-kdl") != std::string::npos;
+  }();
+  return safe;
+}
+
+IkSolverKind effectiveSolver(IkSolverKind wanted) {
+  return wanted == IkSolverKind::kLma && !kdlLmaSafe() ? IkSolverKind::kNrJl : wanted;
+}
+
+std::string ikSolverLibrary() { return resolveKdlSvd(); }
+
+const char* ikSolverName(IkSolverKind k) { return k == IkSolverKind::kLma ? "kdl-lma" : "kdl-nr-jl"; }
 
 struct ArmKinematics::Impl {
   KDL::Chain chain;
   std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk;
-  // Newton-Raphson with joint limits over KDL's own SVD (pinv). KDL's LMA solver was the first
-  // choice, but inside the full `manava` binary it aborted in an Eigen SVD assertion on valid input
-  // (not reproduced in the layer's own tests); see docs/manipulation.md.
+  // LMA (weighted Levenberg-Marquardt): about ten times faster than NR_JL here; NR_JL over KDL's
+  // own Householder SVD only where the LMA's Eigen SVD would bind to a foreign copy (above).
+  std::unique_ptr<KDL::ChainIkSolverPos_LMA> lma;
   std::unique_ptr<KDL::ChainIkSolverVel_pinv> ik_vel;
-  std::unique_ptr<KDL::ChainIkSolverPos_NR_JL> ik;
+  std::unique_ptr<KDL::ChainIkSolverPos_NR_JL> nr;
+  KDL::ChainIkSolverPos* ik = nullptr;
   int iterations = -1;
+  IkSolverKind kind = IkSolverKind::kLma;
   Eigen::Matrix<double, 6, 1> weights;
 };
 
@@ -111,15 +148,23 @@ std::optional<Eigen::VectorXd> ArmKinematics::solve(const Pose& X_RH, const Eige
   const Stopwatch watch;
   KDL::JntArray init(n), out(n);
   for (unsigned i = 0; i < n; ++i) init(i) = std::clamp(seed[i], lower_[i], upper_[i]);
-  if (impl_->iterations != p.iterations) {
-    KDL::JntArray q_min(n), q_max(n);
-    for (unsigned i = 0; i < n; ++i) {
-      q_min(i) = lower_[i];
-      q_max(i) = upper_[i];
+  const IkSolverKind kind = effectiveSolver(p.solver);
+  if (impl_->iterations != p.iterations || impl_->kind != kind || !impl_->ik) {
+    impl_->kind = kind;
+    if (kind == IkSolverKind::kLma) {
+      impl_->lma = std::make_unique<KDL::ChainIkSolverPos_LMA>(impl_->chain, impl_->weights, 1e-6, p.iterations, 1e-12);
+      impl_->ik = impl_->lma.get();
+    } else {
+      KDL::JntArray q_min(n), q_max(n);
+      for (unsigned i = 0; i < n; ++i) {
+        q_min(i) = lower_[i];
+        q_max(i) = upper_[i];
+      }
+      impl_->ik_vel = std::make_unique<KDL::ChainIkSolverVel_pinv>(impl_->chain);
+      impl_->nr = std::make_unique<KDL::ChainIkSolverPos_NR_JL>(impl_->chain, q_min, q_max, *impl_->fk, *impl_->ik_vel,
+                                                                p.iterations, 1e-6);
+      impl_->ik = impl_->nr.get();
     }
-    impl_->ik_vel = std::make_unique<KDL::ChainIkSolverVel_pinv>(impl_->chain);
-    impl_->ik = std::make_unique<KDL::ChainIkSolverPos_NR_JL>(impl_->chain, q_min, q_max, *impl_->fk, *impl_->ik_vel,
-                                                              p.iterations, 1e-6);
     impl_->iterations = p.iterations;
   }
   for (int attempt = 0; attempt <= p.restarts; ++attempt) {

@@ -144,11 +144,13 @@ PlannerParams loadPlannerParams(const std::filesystem::path& file) {
   p.max_places = readCount(s.at("max_places"), 1, 100000);
   p.max_grasps = readCount(s.at("max_grasps"), 1, 1000);
   const YamlValue ik = root.at("ik");
-  ik.allowOnly({"restarts", "iterations", "tolerance", "budget_ms"});
+  ik.allowOnly({"restarts", "iterations", "tolerance", "budget_ms", "solver"});
   p.ik_restarts = readCount(ik.at("restarts"), 0, 10000);
   p.ik_iterations = readCount(ik.at("iterations"), 1, 100000);
   p.ik_tolerance = ik.at("tolerance").asPositive();
   p.ik_budget_ms = ik.at("budget_ms").asPositive();
+  if (auto v = ik.find("solver"))
+    p.ik_solver = v->asEnum({"lma", "nr-jl"}) == "lma" ? IkSolverKind::kLma : IkSolverKind::kNrJl;
   const YamlValue m = root.at("motion");
   m.allowOnly(
       {"approach", "lift", "planner_iterations", "planner_ms", "range", "check_step", "output_step", "joint_speed"});

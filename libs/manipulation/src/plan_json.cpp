@@ -19,6 +19,7 @@ json planJson(const Plan& plan, const PlanRequest& req, const world::Scene& scen
   j["target"] = req.target.valid() && req.target.value() < scene.agents().size() ? scene.agent(req.target).name : "";
   j["seed"] = req.seed;
   j["ms"] = plan.ms;
+  j["ik_solver"] = plan.ik_solver;
   json stages = json::array();
   for (const StageStats& s : plan.stages) {
     json st{{"name", s.name}, {"kind", stageKindName(s.kind)}, {"in", s.in}, {"out", s.out}, {"ms", s.ms}};

@@ -139,7 +139,8 @@ std::optional<Eigen::VectorXd> PlannerContext::ik(int arm, const Pose& X_WT, con
                                                   std::uint64_t key, const ObjectMode& mode, const std::string& what,
                                                   std::string& why) {
   Rng rng(mixSeed(req.seed, {key}));
-  const IkParams ip{params.ik_restarts, params.ik_iterations, params.ik_tolerance, params.ik_budget_ms};
+  const IkParams ip{params.ik_restarts, params.ik_iterations, params.ik_tolerance, params.ik_budget_ms,
+                    params.ik_solver};
   std::string last;
   auto accept = [&](const Eigen::VectorXd& qa) {
     last = configInvalid(arm, qa, mode);
@@ -191,6 +192,7 @@ Plan planTask(const perspective::PerspectiveEngine& engine, const PlanRequest& r
   plan.task = req.task;
   plan.outcome = r.outcome;
   plan.stages = r.stages;
+  plan.ik_solver = ikSolverName(effectiveSolver(params.ik_solver));
   plan.initial_facet = restingFacet(ctx.props.placements, ctx.X_WO0.linear());
   if (!r.solution) {
     if (r.deepest) {

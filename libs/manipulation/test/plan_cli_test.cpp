@@ -76,4 +76,19 @@ TEST(PlanCli, JsonKeysAndAtomicOut) {
   std::filesystem::remove(out);
 }
 
+// KDL's LMA IK once aborted in an Eigen SVD assertion in this binary only: libompl came first in
+// its load order and served KDL's Eigen::JacobiSVD<MatrixXd>::allocate with an older-Eigen copy.
+// The plan below runs the LMA IK (grasp, pre-grasp, lift, place, retreat) inside the full binary.
+TEST(PlanCli, LmaIkRunsInsideTheFullBinary) {
+  for (const std::string& args :
+       {kGive, kScene + " --task make-accessible --object bottle --performer pr2 --target human1"}) {
+    const CliRun r = run(args + " --json");
+    ASSERT_EQ(r.code, 0) << args << "\n" << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "ok");
+    EXPECT_EQ(j["ik_solver"], "kdl-lma") << "LMA fell back: its Eigen SVD would bind to a foreign copy";
+    EXPECT_FALSE(j["robot_configs"]["place"].empty());
+  }
+}
+
 }  // namespace

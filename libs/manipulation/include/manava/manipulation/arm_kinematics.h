@@ -1,13 +1,15 @@
 // One robot arm as a KDL chain (liborocos-kdl) for inverse kinematics: random restarts of the
-// Levenberg-Marquardt solver, inside joint limits, bounded in time and attempts (the original
-// planner's randomized IK, 3000 tries, spec ch07 §2.7). Forward kinematics of the whole robot stays
-// with world::forwardKinematics; the chain only moves the arm's joints.
+// Levenberg-Marquardt solver (or Newton-Raphson, see IkSolverKind), inside joint limits, bounded in time and attempts
+// (the original planner's randomized IK, 3000 tries, spec ch07 §2.7). Forward kinematics of the whole robot stays with
+// world::forwardKinematics; the chain only moves the arm's joints.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "manava/core/deadline.h"
@@ -17,11 +19,25 @@
 
 namespace manava::manipulation {
 
+/// KDL's Levenberg-Marquardt solver (ChainIkSolverPos_LMA) or Newton-Raphson with joint limits
+/// (ChainIkSolverPos_NR_JL over the pinv velocity solver).
+enum class IkSolverKind : std::uint8_t { kLma, kNrJl };
+/// Whether KDL's LMA can run in this process: its Eigen SVD symbols bind to KDL's own copy, not
+/// to libompl's older-Eigen one (an ODR clash, see arm_kinematics.cpp). Decided once.
+bool kdlLmaSafe();
+/// The solver that runs when `wanted` is asked for: LMA falls back to NR_JL where it is not safe.
+IkSolverKind effectiveSolver(IkSolverKind wanted);
+/// "kdl-lma" or "kdl-nr-jl".
+const char* ikSolverName(IkSolverKind k);
+/// The library whose Eigen::JacobiSVD<MatrixXd>::allocate the process binds ("" when none exports it).
+std::string ikSolverLibrary();
+
 struct IkParams {
   int restarts = 12;
   int iterations = 150;
   double tolerance = 0.002;
   double budget_ms = 15;
+  IkSolverKind solver = IkSolverKind::kLma;
 };
 
 class ArmKinematics {

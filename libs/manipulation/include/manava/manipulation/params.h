@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "manava/core/math.h"
+#include "manava/manipulation/arm_kinematics.h"
 #include "manava/perspective/effort.h"
 
 namespace manava::manipulation {
@@ -80,6 +81,7 @@ struct PlannerParams {
   int ik_iterations = 150;
   double ik_tolerance = 0.002;
   double ik_budget_ms = 15;
+  IkSolverKind ik_solver = IkSolverKind::kLma;
   // motion
   double approach = 0.10;
   double lift = 0.15;

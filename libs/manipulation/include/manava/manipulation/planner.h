@@ -61,6 +61,7 @@ struct Plan {
   double visibility = -1.0;  ///< visible fraction from the target's eye at the final state
   std::vector<StageStats> stages;
   double ms = 0.0;
+  std::string ik_solver;  ///< the IK solver that ran ("kdl-lma", "kdl-nr-jl")
   /// Best partial result when the search failed: the deepest stage a candidate passed.
   std::string partial_stage;
   std::optional<Vec3> partial_place;
