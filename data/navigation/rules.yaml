@@ -15,6 +15,7 @@ proximity:                 # semi-axes in the person frame (spec §3.2 table)
   personal: {front_m: 1.2, back_m: 0.5, side_m: 0.7}   # 1.2 m minimum social distance, 0.7 m lateral passing distance
   social:   {front_m: 3.5, back_m: 1.0, side_m: 1.5}   # 3.5 m maximum social distance in front
   side_span_deg: 100       # "slightly beyond 90 degrees" from the human axis
+  front_cone_deg: 45       # front sector of Fig. 6.15 (entries here weigh W3/W4): +-45 degrees about the heading
 groups:
   link_distance_m: 1.2
   max_speed_diff_mps: 0.3
@@ -36,7 +37,17 @@ trigger_range_m: 8.0
 prediction_horizon_s: 10.0
 max_static_iterations: 6
 max_dynamic_iterations: 6
-weights: [1, 2, 4, 3, 3, 1, 4, 3, 2, 1]   # W1..W10 of thesis Fig. 6.15
+weights:                   # W1..W10 of thesis Fig. 6.15 (a list of 10 in this order is also accepted)
+  entry_side_narrow: 1           # W1  I: entering personal space at the side/back, narrow passage
+  entry_side_open: 2             # W2  ... open space
+  entry_front_narrow: 4          # W3  I: entering in front (front_cone_deg), narrow
+  entry_front_open: 3            # W4  ... open
+  surprise_moving: 3             # W5  II: appearing unseen inside personal space, person walking
+  surprise_standing: 1           # W6  ... person standing
+  wrong_side_behind_narrow: 4    # W7  III: overtaking on the wrong side, narrow
+  wrong_side_behind_open: 3      # W8  ... open
+  wrong_side_front_narrow: 2     # W9  III: head-on (or being overtaken) on the wrong side, narrow
+  wrong_side_front_open: 1       # W10 ... open
 crowd:                     # crowd mode: space-time planning among many people (docs/navigation.md)
   enabled: true
   min_people: 4            # visible people within radius_m that switch it on

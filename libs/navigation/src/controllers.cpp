@@ -29,13 +29,11 @@ ControllerProfile ControllerProfile::of(PlannerKind kind) {
   return p;
 }
 
-NavigationController::NavigationController(PlannerKind kind, const RuleSet& rules, ControllerParams params,
-                                           std::uint64_t seed)
+NavigationController::NavigationController(PlannerKind kind, const RuleSet& rules, ControllerParams params)
     : kind_(kind),
       profile_(ControllerProfile::of(kind)),
       rules_(rules),
       params_(params),
-      seed_(seed),
       safety_(rules,
               [&] {
                 SafetyParams s = params.safety;
@@ -88,7 +86,6 @@ void NavigationController::replan(const WorldView& view, const std::string& reas
   req.start_velocity_M = view.robot.velocity();
   req.start_heading_rad = view.robot.theta_rad;
   req.goal_M = goal_;
-  req.seed = seed_;
   if (with_people && profile_.plan_with_people) req.people = visiblePeople(view);
   PlanResult r = planOnce(view, req);
   plan_ms_.push_back(r.plan_ms);

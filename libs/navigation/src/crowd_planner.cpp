@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "manava/core/deadline.h"
-#include "manava/navigation/metrics.h"
+#include "manava/navigation/social_cost.h"
 
 namespace manava::navigation {
 
@@ -27,7 +27,7 @@ Vec2 CrowdPlan::firstVelocity() const {
 
 CrowdPlanner::CrowdPlanner(const OccupancyGrid& grid, const Structure& structure, const RuleSet& rules,
                            CrowdPlannerParams params)
-    : grid_(grid), structure_(structure), rules_(rules), params_(std::move(params)) {}
+    : grid_(grid), structure_(structure), rules_(rules), params_(std::move(params)), model_(rules_) {}
 
 int CrowdPlanner::slot(const Vec2& p, int layer) const {
   const Vec2 d = (p - origin_) / params_.cell_m;
@@ -41,7 +41,6 @@ double CrowdPlanner::stepCost(const Vec2& a, const Vec2& b, int layer, double he
   const CrowdRules& C = rules_.crowd;
   const ProximityParams& prox = rules_.proximity;
   const double rr = rules_.robot.radius_m;
-  const double front_cos = std::cos(deg2rad(45.0));
   const double dt = P.step_s / kSubsteps;
   const std::size_t n = people_.size();
   // What depends on the sub-step time only: trust in the prediction and the grown regions.
@@ -78,21 +77,11 @@ double CrowdPlanner::stepCost(const Vec2& a, const Vec2& b, int layer, double he
       if (s > 0) {
         if (d.squaredNorm() < contact * contact) return -1.0;
         const Sub& u = sub[static_cast<std::size_t>(s)];
-        if (prox.intimate.contains(q)) {
-          cost += u.trust * dt * C.intimate_cost_per_s;
-        } else if (u.personal.contains(q)) {
-          const bool front = q.x() > 0 && q.x() >= front_cos * q.norm();
-          cost += u.trust * dt * (front ? C.personal_front_cost_per_s : C.personal_side_cost_per_s);
-        }
-        // III: the longitudinal coordinate changes sign near a walker (the metrics' pass rule).
-        if (h.moving && (q_prev.x() > 0) != (q.x() > 0) && (u.social.contains(q) || u.social.contains(q_prev))) {
-          const EncounterKind kind = classifyEncounter(heading, h.heading);
-          if (kind != EncounterKind::kCrossing) {
-            const bool overtaken = q_prev.x() >= 0 && kind == EncounterKind::kOvertaking;
-            const double ideal = overtaken ? -rules_.sideSign() : rules_.sideSign();
-            if ((q.y() >= 0 ? 1.0 : -1.0) != ideal) cost += u.trust * C.wrong_side_cost;
-          }
-        }
+        cost += u.trust * dt * model_.occupancyRate(q, u.personal);
+        // III: the model's pass rule against the grown social region.
+        if (h.moving && SocialCostModel::passed(q_prev, q, u.social) &&
+            model_.judgePass(q_prev, q, heading, h.heading).wrongSide())
+          cost += u.trust * model_.crowdWrongSideCost();
       }
       q_prev = q;
     }

@@ -10,14 +10,6 @@
 
 namespace manava::navigation {
 
-EncounterKind classifyEncounter(double robot_heading_rad, double person_heading_rad, const EncounterParams& p) {
-  constexpr double kEps = 1e-9;  // inclusive boundaries despite rounding in deg2rad / wrapAngle
-  const double rel = std::abs(wrapAngle(robot_heading_rad - person_heading_rad));
-  if (rel <= deg2rad(p.overtake_within_deg) + kEps) return EncounterKind::kOvertaking;
-  if (rel >= kPi - deg2rad(p.pass_within_deg) - kEps) return EncounterKind::kHeadOnPass;
-  return EncounterKind::kCrossing;
-}
-
 std::vector<TrajectorySample> resample(const std::vector<TrajectorySample>& tr, double dt) {
   if (tr.size() < 2) return tr;
   std::vector<TrajectorySample> out;
@@ -57,14 +49,6 @@ bool narrowAt(const MetricsContext& c, const Vec2& p) {
   return 2.0 * c.structure.clearance(c.map, p) < c.rules.structure.narrow_width_m;
 }
 
-double lateralRoom(const OccupancyGrid& g, const Vec2& p, double heading, double side) {
-  const Vec2 n = side * Vec2(-std::sin(heading), std::cos(heading));
-  for (double d = 0.0; d < 6.0; d += 0.5 * g.resolution()) {
-    if (g.blocked(g.cellAt(p + d * n))) return d;
-  }
-  return 6.0;
-}
-
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -74,12 +58,12 @@ double percentile(std::vector<double> v, double q) {
   return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
-/// Per-person event pass over the run: zones, episodes, passes, surprise (spec §10.3 I–III).
-void personEvents(const MetricsContext& c, const std::vector<TrajectorySample>& robot,
+/// Per-person event pass over the run: zones, episodes, passes, surprise (spec §10.3 I–III); the
+/// regions, the front cone, the pass rule and the weights are the SocialCostModel's.
+void personEvents(const MetricsContext& c, const SocialCostModel& model, const std::vector<TrajectorySample>& robot,
                   const std::vector<TrajectorySample>& person, double radius, Metrics& m,
                   std::vector<double>& lateral) {
   const RuleSet& R = c.rules;
-  const auto& W = R.weights;
   const double dt = c.resample_dt_s;
   const double moving = R.groups.moving_speed_mps;
   Zone prev_zone = Zone::kOutside;
@@ -95,7 +79,7 @@ void personEvents(const MetricsContext& c, const std::vector<TrajectorySample>& 
     }
     const PersonState h = personAt(person[k], radius);
     const Vec2 q = h.toLocal(robot[k].p_M, moving);
-    const Zone z = R.proximity.zoneOf(q);
+    const Zone z = model.zone(q);
     // A person who appears (a track starts, or the run starts) with the robot already in their
     // space was not entered by the robot: the first sample only sets the zone.
     if (!have_prev) prev_zone = z;
@@ -107,45 +91,33 @@ void personEvents(const MetricsContext& c, const std::vector<TrajectorySample>& 
     const bool inside = z == Zone::kIntimate || z == Zone::kPersonal;
     const bool was_inside = prev_zone == Zone::kIntimate || prev_zone == Zone::kPersonal;
     if (inside && !was_inside) {
-      const bool front = std::abs(std::atan2(q.y(), q.x())) < deg2rad(45.0);
       ++m.discomfort.physical;
-      m.discomfort.weighted_physical += front ? (narrow ? W[2] : W[3]) : (narrow ? W[0] : W[1]);
+      m.discomfort.weighted_physical += model.entryWeight(model.inFront(q), narrow);
     }
     // II: the robot becomes visible (line of sight, in the field of view) inside personal space.
-    const bool in_fov = std::abs(std::atan2(q.y(), q.x())) <= deg2rad(R.proximity.side_span_deg);
-    const bool visible = in_fov && lineOfSight(c.map, person[k].p_M, robot[k].p_M);
+    const bool visible = model.inFieldOfView(q) && lineOfSight(c.map, person[k].p_M, robot[k].p_M);
     if (have_prev && visible && !prev_visible && inside) {
       ++m.surprise_events;
       ++m.discomfort.unexpected;
-      m.discomfort.weighted_unexpected += h.moving(moving) ? W[4] : W[5];
+      m.discomfort.weighted_unexpected += model.surpriseWeight(h.moving(moving));
     }
     // Encounters with a moving person: the robot's longitudinal coordinate changes sign nearby
     // (closest approach along the person's heading). Only head-on passes and overtakings have a
     // side convention; crossing the person's flow is counted apart (spec anchors, passing side).
-    const bool encounter = have_prev && h.moving(moving) && ((prev_local.x() > 0) != (q.x() > 0)) &&
-                           (R.proximity.social.contains(q) || R.proximity.social.contains(prev_local));
-    const EncounterKind kind = encounter
-                                   ? classifyEncounter(robotHeading(robot[k], moving), h.heading(moving), c.encounter)
-                                   : EncounterKind::kCrossing;
-    const bool crossing = encounter && kind == EncounterKind::kCrossing;
-    if (crossing) ++m.crossings;
-    if (encounter && !crossing) {
-      ++m.passes;
-      lateral.push_back(std::abs(q.y()));
-      // Ideal side: the person's left in right-hand traffic (head-on, S.2; the robot overtaking,
-      // S.3). When the person overtakes the robot, the overtaker passes on the left of the one
-      // overtaken, so the robot belongs on the person's right. C-rules first: the other side when
-      // the ideal one lacked room.
-      const bool behind = prev_local.x() < 0;  // the robot came from behind (it overtakes)
-      const bool overtaken = !behind && kind == EncounterKind::kOvertaking;
-      double ideal = overtaken ? -R.sideSign() : R.sideSign();
-      if (lateralRoom(c.map, h.p_M, h.heading(moving), ideal) - radius < R.d1()) ideal = -ideal;
-      const double actual = q.y() >= 0 ? 1.0 : -1.0;
-      if (actual == ideal) {
-        ++m.correct_side_passes;
+    if (have_prev && h.moving(moving) && model.passed(prev_local, q)) {
+      PassJudgement pass = model.judgePass(prev_local, q, robotHeading(robot[k], moving), h.heading(moving));
+      if (!pass.hasConvention()) {
+        ++m.crossings;
       } else {
-        ++m.discomfort.unintuitive;
-        m.discomfort.weighted_unintuitive += behind ? (narrow ? W[6] : W[7]) : (narrow ? W[8] : W[9]);
+        ++m.passes;
+        lateral.push_back(std::abs(q.y()));
+        model.applyRoomRule(pass, c.map, h.p_M, h.heading(moving), radius);  // C-rules first
+        if (!pass.wrongSide()) {
+          ++m.correct_side_passes;
+        } else {
+          ++m.discomfort.unintuitive;
+          m.discomfort.weighted_unintuitive += model.wrongSideWeight(pass.robot_behind, narrow);
+        }
       }
     }
     prev_zone = z;
@@ -370,7 +342,9 @@ Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
   peopleEffect(run, dt, m);
   m.group_intrusions = groupIntrusions(c, robot, people, run.person_radii);
   std::vector<double> lateral;
-  for (std::size_t i = 0; i < people.size(); ++i) personEvents(c, robot, people[i], run.person_radii[i], m, lateral);
+  const SocialCostModel model(c.rules, c.encounter);
+  for (std::size_t i = 0; i < people.size(); ++i)
+    personEvents(c, model, robot, people[i], run.person_radii[i], m, lateral);
   if (!lateral.empty()) {
     m.min_lateral_pass_m = *std::min_element(lateral.begin(), lateral.end());
     double s = 0.0;

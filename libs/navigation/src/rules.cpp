@@ -1,6 +1,7 @@
 #include "manava/navigation/rules.h"
 
 #include <cmath>
+#include <utility>
 
 #include "manava/core/file_io.h"
 
@@ -58,6 +59,32 @@ void readCrowd(const YamlValue& v, CrowdRules& c) {
   readDouble(v, "prediction_growth_mps", c.prediction_growth_mps, false);
 }
 
+/// W1..W10 as a list in Fig. 6.15's order, or by name (any subset; the rest keep their defaults).
+void readWeights(const YamlValue& v, DiscomfortWeights& w) {
+  const std::pair<const char*, double*> named[] = {{"entry_side_narrow", &w.entry_side_narrow},
+                                                   {"entry_side_open", &w.entry_side_open},
+                                                   {"entry_front_narrow", &w.entry_front_narrow},
+                                                   {"entry_front_open", &w.entry_front_open},
+                                                   {"surprise_moving", &w.surprise_moving},
+                                                   {"surprise_standing", &w.surprise_standing},
+                                                   {"wrong_side_behind_narrow", &w.wrong_side_behind_narrow},
+                                                   {"wrong_side_behind_open", &w.wrong_side_behind_open},
+                                                   {"wrong_side_front_narrow", &w.wrong_side_front_narrow},
+                                                   {"wrong_side_front_open", &w.wrong_side_front_open}};
+  if (v.isSequence()) {
+    const auto list = v.asNumbers(10);
+    for (std::size_t i = 0; i < 10; ++i) {
+      if (list[i] < 0.0) v.fail("10 weights >= 0 (W1..W10)", v.describe());
+      *named[i].second = list[i];
+    }
+    return;
+  }
+  v.allowOnly({"entry_side_narrow", "entry_side_open", "entry_front_narrow", "entry_front_open", "surprise_moving",
+               "surprise_standing", "wrong_side_behind_narrow", "wrong_side_behind_open", "wrong_side_front_narrow",
+               "wrong_side_front_open"});
+  for (const auto& [k, p] : named) readDouble(v, k, *p, false);
+}
+
 }  // namespace
 
 RuleSet ruleSetFromYaml(const YamlValue& doc) {
@@ -97,11 +124,16 @@ RuleSet ruleSetFromYaml(const YamlValue& doc) {
       v->at("nominal_speed_mps").fail("a speed <= max_speed_mps", v->at("nominal_speed_mps").describe());
   }
   if (auto v = doc.find("proximity")) {
-    v->allowOnly({"intimate", "personal", "social", "side_span_deg"});
+    v->allowOnly({"intimate", "personal", "social", "side_span_deg", "front_cone_deg"});
     if (auto x = v->find("intimate")) r.proximity.intimate = readRegion(*x, r.proximity.intimate);
     if (auto x = v->find("personal")) r.proximity.personal = readRegion(*x, r.proximity.personal);
     if (auto x = v->find("social")) r.proximity.social = readRegion(*x, r.proximity.social);
     readDouble(*v, "side_span_deg", r.proximity.side_span_deg);
+    if (auto x = v->find("front_cone_deg")) {
+      r.proximity.front_cone_deg = x->asDouble();
+      if (!(r.proximity.front_cone_deg > 0.0 && r.proximity.front_cone_deg <= 90.0))
+        x->fail("an angle in (0, 90] degrees", x->describe());
+    }
   }
   if (auto v = doc.find("groups")) {
     v->allowOnly({"link_distance_m", "max_speed_diff_mps", "max_heading_diff_deg", "moving_speed_mps"});
@@ -134,10 +166,7 @@ RuleSet ruleSetFromYaml(const YamlValue& doc) {
   readDouble(doc, "prediction_horizon_s", r.prediction_horizon_s);
   if (auto v = doc.find("max_static_iterations")) r.max_static_iterations = std::max(1, v->asInt());
   if (auto v = doc.find("max_dynamic_iterations")) r.max_dynamic_iterations = std::max(1, v->asInt());
-  if (auto v = doc.find("weights")) {
-    const auto w = v->asNumbers(10);
-    for (std::size_t i = 0; i < 10; ++i) r.weights[i] = w[i];
-  }
+  if (auto v = doc.find("weights")) readWeights(*v, r.weights);
   if (auto v = doc.find("crowd")) readCrowd(*v, r.crowd);
   return r;
 }

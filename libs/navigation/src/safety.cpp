@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "manava/navigation/metrics.h"
+#include "manava/navigation/social_cost.h"
 
 namespace manava::navigation {
 
@@ -48,6 +48,7 @@ struct Candidate {
 struct RolloutContext {
   const SafetyParams& P;
   const RuleSet& rules;
+  const SocialCostModel& model;
   const WorldView& view;
   std::vector<Near> near;
   double clear0 = 0.0;  ///< clearance at the robot now
@@ -56,7 +57,8 @@ struct RolloutContext {
   std::vector<std::uint8_t> entered, passed;
 };
 
-std::vector<Near> nearPeople(const WorldView& view, const RuleSet& rules, double activation_gap_m) {
+std::vector<Near> nearPeople(const WorldView& view, const SocialCostModel& model, double activation_gap_m) {
+  const RuleSet& rules = model.rules();
   const double moving = rules.groups.moving_speed_mps;
   std::vector<Near> near;
   for (std::size_t i = 0; i < view.people.size(); ++i) {
@@ -64,44 +66,34 @@ std::vector<Near> nearPeople(const WorldView& view, const RuleSet& rules, double
     const PersonState& h = view.people[i];
     if ((h.p_M - view.robot.p_M).norm() - h.radius_m - rules.robot.radius_m > activation_gap_m) continue;
     const double hd = h.heading(moving);
-    const Zone z = rules.proximity.zoneOf(h.toLocal(view.robot.p_M, moving));
     near.push_back({h.p_M, h.v_M, h.radius_m, std::cos(hd), std::sin(hd), h.moving(moving),
-                    z == Zone::kIntimate || z == Zone::kPersonal, hd});
+                    model.inPersonalSpace(h.toLocal(view.robot.p_M, moving)), hd});
   }
   return near;
 }
 
 /// Discomfort of the rollout's robot position p (heading th) at time t for person j: a first
-/// entry into personal space, time inside for someone already close, a wrong-side pass.
+/// entry into personal space, time inside for someone already close, a wrong-side pass (the
+/// SocialCostModel's regions, front cone, pass rule and weights, as the metrics score them).
 double socialCost(RolloutContext& x, std::size_t j, const Vec2& p, double th, double t) {
   const SafetyParams& P = x.P;
-  const ProximityParams& prox = x.rules.proximity;
-  const auto& W = x.rules.weights;
+  const SocialCostModel& model = x.model;
   const Near& h = x.near[j];
   const double later = 1.0 - P.entry_discount * t / P.horizon_s;  // nearer events are surer
   const Vec2 q = h.local(p - (h.p + t * h.v));
   double cost = 0.0;
-  const bool inside = prox.intimate.contains(q) || prox.personal.contains(q);
+  const bool inside = model.inPersonalSpace(q);
   if (inside && h.inside0) {
     cost += P.inside_cost_per_s * P.rollout_dt_s;  // already in: get out soon
   } else if (inside && !x.entered[j]) {
     x.entered[j] = 1;
-    const bool front = q.x() > 0 && q.x() >= std::cos(deg2rad(45.0)) * q.norm();
-    cost += later * (front ? (x.narrow ? W[2] : W[3]) : (x.narrow ? W[0] : W[1]));
+    cost += later * model.entryWeight(model.inFront(q), x.narrow);
   }
-  // A head-on pass or an overtaking on the wrong side (the metrics' rule, spec §10.3 III).
   const Vec2& pq = x.prev_q[j];
-  if (h.moving && !x.passed[j] && (pq.x() > 0) != (q.x() > 0) &&
-      (prox.social.contains(q) || prox.social.contains(pq))) {
+  if (h.moving && !x.passed[j] && model.passed(pq, q)) {
     x.passed[j] = 1;
-    const EncounterKind kind = classifyEncounter(th, h.heading);
-    if (kind != EncounterKind::kCrossing) {
-      const bool behind = pq.x() < 0;
-      const bool overtaken = !behind && kind == EncounterKind::kOvertaking;
-      const double ideal = overtaken ? -x.rules.sideSign() : x.rules.sideSign();
-      if ((q.y() >= 0 ? 1.0 : -1.0) != ideal)
-        cost += P.wrong_side_weight * later * (behind ? (x.narrow ? W[6] : W[7]) : (x.narrow ? W[8] : W[9]));
-    }
+    const PassJudgement pass = model.judgePass(pq, q, th, h.heading);
+    if (pass.wrongSide()) cost += P.wrong_side_weight * later * model.wrongSideWeight(pass.robot_behind, x.narrow);
   }
   x.prev_q[j] = q;
   return cost;
@@ -184,7 +176,7 @@ std::vector<Candidate> candidates(const SafetyParams& P, const RobotParams& rp, 
 
 RobotCommand SafetyFilter::filter(const WorldView& view, const RobotCommand& desired, const Vec2& carrot_M) const {
   const SafetyParams& P = params_;
-  RolloutContext x{P, rules_, view, nearPeople(view, rules_, P.activation_gap_m), 0.0, false, {}, {}, {}};
+  RolloutContext x{P, rules_, model_, view, nearPeople(view, model_, P.activation_gap_m), 0.0, false, {}, {}, {}};
   if (x.near.empty()) return desired;
   x.clear0 = view.structure.clearance(view.known_map, view.robot.p_M);
   x.narrow = 2.0 * x.clear0 < rules_.structure.narrow_width_m;

@@ -211,7 +211,7 @@ ScenarioRun runScenario(const Scenario& s, PlannerKind planner, const RuleSet& r
   }
   for (const auto& [c, r] : s.hidden_obstacles) sim.addHiddenObstacle(c, r);
   sim.setRobot(s.start, s.goal_M);
-  NavigationController ctl(planner, rules, params, seed);
+  NavigationController ctl(planner, rules, params);
   ScenarioRun out;
   out.scenario = s.name;
   out.planner = planner;

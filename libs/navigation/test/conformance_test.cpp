@@ -119,8 +119,7 @@ TEST_P(Conformance, EqualRequestsGiveEqualPlansFreshOrReused) {
   h.id = 1;
   h.p_M = {6.0, 4.2};
   h.v_M = {-0.8, 0.0};
-  const PlanRequest req{
-      .start_M = {1.5, 4.0}, .goal_M = {e.reaches_far_goal ? 10.5 : 5.0, 4.0}, .people = {h}, .seed = 3};
+  const PlanRequest req{.start_M = {1.5, 4.0}, .goal_M = {e.reaches_far_goal ? 10.5 : 5.0, 4.0}, .people = {h}};
   const PlanResult a = p1->plan(req, Deadline::never());
   p1->plan({.start_M = {2, 6}, .goal_M = {3, 2}}, Deadline::never());  // something else in between
   const PlanResult b = p1->plan(req, Deadline::never());

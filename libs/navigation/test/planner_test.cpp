@@ -207,7 +207,7 @@ TEST(Planner, ExpiredDeadlineIsTimeout) {
   EXPECT_EQ(p.plan({.start_M = {1, 1}, .goal_M = {9, 1}}, cancelled).status, Status::kTimeout);
 }
 
-TEST(Planner, SameRequestSameSeedSamePlan) {
+TEST(Planner, SameRequestSamePlan) {
   const OccupancyGrid g = roomWithGap();
   const Structure s = buildStructure(g);
   SocialPlanner p1(g, s, RuleSet{});
@@ -216,7 +216,7 @@ TEST(Planner, SameRequestSameSeedSamePlan) {
   h.id = 3;
   h.p_M = {7.0, 1.2};
   h.v_M = {-0.8, 0.0};
-  const PlanRequest req{.start_M = {1, 1}, .goal_M = {9, 1}, .people = {h}, .seed = 5};
+  const PlanRequest req{.start_M = {1, 1}, .goal_M = {9, 1}, .people = {h}};
   const PlanResult a = p1.plan(req, Deadline::never());
   const PlanResult b = p2.plan(req, Deadline::never());
   const PlanResult c = p1.plan(req, Deadline::never());  // warm field: the same path as the cold one

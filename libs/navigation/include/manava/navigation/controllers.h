@@ -96,7 +96,7 @@ struct ControllerProfile {
 
 class NavigationController : public RobotController {
  public:
-  NavigationController(PlannerKind kind, const RuleSet& rules, ControllerParams params = {}, std::uint64_t seed = 1);
+  NavigationController(PlannerKind kind, const RuleSet& rules, ControllerParams params = {});
 
   void reset(const WorldView& view, const Vec2& goal_M) override;
   RobotCommand control(const WorldView& view, std::vector<SimEvent>& events) override;
@@ -127,7 +127,6 @@ class NavigationController : public RobotController {
   ControllerProfile profile_;
   RuleSet rules_;
   ControllerParams params_;
-  std::uint64_t seed_;
   std::unique_ptr<GlobalPlanner> planner_;
   SocialPlanner* social_ = nullptr;  ///< planner_ when it is the social planner (crowd distances)
   std::unique_ptr<ShortestPlanner> shortest_;

@@ -16,6 +16,7 @@
 #include "manava/navigation/global_planner.h"
 #include "manava/navigation/people.h"
 #include "manava/navigation/rules.h"
+#include "manava/navigation/social_cost.h"
 #include "manava/navigation/structure.h"
 
 namespace manava::navigation {
@@ -132,6 +133,7 @@ class CrowdPlanner : public GlobalPlanner {
   const Structure& structure_;
   RuleSet rules_;
   CrowdPlannerParams params_;
+  SocialCostModel model_;  ///< the people-cost rule shared with the safety filter and the metrics
   // Scratch, reused between calls.
   std::vector<Person> people_;
   std::vector<Vec2> predicted_;    ///< [sub-step][person] linear predictions

@@ -53,7 +53,8 @@ struct PlanRequest {
   double start_heading_rad = 0.0;        ///< the robot's facing (space–time planners start from it)
   Vec2 goal_M = Vec2::Zero();
   std::vector<PersonState> people{};
-  std::uint64_t seed = 1;  ///< equal seeds give equal plans (every planner here is deterministic)
+  // No seed: every planner here is deterministic (equal requests give equal plans, which the
+  // conformance harness checks); a sampling planner would add one.
 };
 
 struct PlanResult {

@@ -8,6 +8,7 @@
 
 #include "manava/navigation/rules.h"
 #include "manava/navigation/simulator.h"
+#include "manava/navigation/social_cost.h"
 #include "manava/navigation/structure.h"
 
 namespace manava::navigation {
@@ -88,20 +89,6 @@ struct Metrics {
   static constexpr double kRobotClosingMps = 0.1;
   static constexpr double kStillMps = 0.05;
 };
-
-/// How a close encounter is classified at its passing moment (spec anchors "Passing-side
-/// correctness": only passing and overtaking events have a side convention).
-enum class EncounterKind { kHeadOnPass, kOvertaking, kCrossing };
-
-/// Angle thresholds on the relative heading |robot heading − person heading| in [0°, 180°].
-struct EncounterParams {
-  double pass_within_deg = 45.0;      ///< ≥ 180° − this (near opposite headings): head-on pass
-  double overtake_within_deg = 45.0;  ///< ≤ this (near equal headings): overtaking; between: crossing
-};
-
-/// Classifies by relative heading; both boundaries are inclusive (exactly 45° off is a pass /
-/// an overtaking with the defaults).
-EncounterKind classifyEncounter(double robot_heading_rad, double person_heading_rad, const EncounterParams& p = {});
 
 /// What the metrics need besides the run: the true map (walls for visibility and collisions),
 /// its structure (narrow vs open, IBLs), the rules (zones, weights, traffic side).

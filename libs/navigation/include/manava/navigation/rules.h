@@ -50,6 +50,9 @@ struct ProximityParams {
   RegionShape personal{1.2, 0.5, 0.7, 0.7};
   RegionShape social{3.5, 1.0, 1.5, 1.5};
   double side_span_deg = 100.0;  ///< "slightly beyond 90°": sectors beyond this angle from the heading are rear
+  /// Half-angle of the front sector of Fig. 6.15 (an entry here weighs W3/W4, elsewhere W1/W2):
+  /// the thesis draws front and side quadrants, so ±45° about the heading.
+  double front_cone_deg = 45.0;
   /// Zone of p_H in the person frame; the innermost region containing it.
   Zone zoneOf(const Vec2& p_H) const;
 };
@@ -80,11 +83,22 @@ struct RuleSwitches {
   bool c1 = true, c2 = true, c3 = true;
 };
 
-/// Unwanted-behaviour weights of thesis Fig. 6.15 (spec §10.3), W1..W10 in this order:
-/// I side narrow, I side open, I front narrow, I front open, II human moving, II human standing,
-/// III behind narrow, III behind open, III front narrow, III front open.
-using DiscomfortWeights = std::array<double, 10>;
-inline constexpr DiscomfortWeights kThesisWeights{1, 2, 4, 3, 3, 1, 4, 3, 2, 1};
+/// Unwanted-behaviour weights of thesis Fig. 6.15 (spec §10.3), W1..W10 in declaration order
+/// (rules.yaml may list them in that order or name them). I: entries into personal space,
+/// II: surprise appearances, III: passes on the wrong side.
+struct DiscomfortWeights {
+  double entry_side_narrow = 1;         ///< W1
+  double entry_side_open = 2;           ///< W2
+  double entry_front_narrow = 4;        ///< W3
+  double entry_front_open = 3;          ///< W4
+  double surprise_moving = 3;           ///< W5: the person is walking
+  double surprise_standing = 1;         ///< W6
+  double wrong_side_behind_narrow = 4;  ///< W7: the robot overtakes, in a narrow passage
+  double wrong_side_behind_open = 3;    ///< W8
+  double wrong_side_front_narrow = 2;   ///< W9: head-on (or being overtaken)
+  double wrong_side_front_open = 1;     ///< W10
+};
+inline constexpr DiscomfortWeights kThesisWeights{};
 
 /// Crowd mode (docs/navigation.md): when the social robot hands its people to the space–time
 /// crowd planner, and what a step among people costs there, in seconds of travel time.

@@ -9,6 +9,7 @@
 #include "manava/core/params.h"
 #include "manava/navigation/rules.h"
 #include "manava/navigation/simulator.h"
+#include "manava/navigation/social_cost.h"
 
 namespace manava::navigation {
 
@@ -72,7 +73,7 @@ struct SafetyParams {
 /// Stateless between calls (its scratch lives on the stack of filter()).
 class SafetyFilter {
  public:
-  SafetyFilter(RuleSet rules, SafetyParams params) : rules_(std::move(rules)), params_(params) {}
+  SafetyFilter(RuleSet rules, SafetyParams params) : rules_(std::move(rules)), params_(params), model_(rules_) {}
   /// The command to send instead of `desired`; `carrot_M` is a point ahead on the path.
   RobotCommand filter(const WorldView& view, const RobotCommand& desired, const Vec2& carrot_M) const;
   const SafetyParams& params() const { return params_; }
@@ -80,6 +81,7 @@ class SafetyFilter {
  private:
   RuleSet rules_;
   SafetyParams params_;
+  SocialCostModel model_;  ///< the people-cost rule shared with the crowd planner and the metrics
 };
 
 }  // namespace manava::navigation
