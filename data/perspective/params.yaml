@@ -6,6 +6,7 @@ grid:
   support_normal_tolerance_deg: 5    # facets this close to horizontal are supports (§3.1)
 max_view_distance_m: 3.0             # eye rays stop here: the 3 m sampling screen (§4.3.1.1)
 see_light_threshold: 0.3             # light a cell must receive to count as seen (docs/perspective.md step 3)
+see_cone_margin_cells: 2             # the light pass covers the view cones dilated by this many cells
 eye_share_distance_m: 0.0001         # see-states with eyes this close share one visibility pass
 lean_step_deg: 5                     # torso lean step (§4.5.1)
 turn_step_deg: 5                     # torso turn step (ambiguity §7.9)

@@ -122,7 +122,10 @@ struct SeeScratch {
     bool in;  ///< whether the upwind neighbour lies in the grid
   };
   std::vector<float> wx, ones;  ///< per x index: upwind weight; 1 (light from outside the grid)
-  Bitset seen;                  ///< cells receiving enough light
+  std::vector<float> ra, rb;    ///< per x index of the current row: light = ra * upwind x + rb
+  std::vector<std::pair<std::ptrdiff_t, std::ptrdiff_t>> spans;  ///< cells computed [a, b], reset to 1 after
+  Bitset seen;                                                   ///< cells receiving enough light
+  Bitset self_cells;                                             ///< cells the agent owns
 };
 
 /// See-states sharing an eye point: one visibility propagation serves them all (it does not

@@ -104,11 +104,62 @@ void outwardOrder(int e, int lo, int hi, std::vector<int>& out) {
   }
 }
 
-/// Light transmitted by every cell of the region (sc.light, 0 for occupied cells) and which cells
-/// receive at least `threshold` (`seen`). Cells owned by the agent itself are transparent.
+/// Row geometry of one member: along grid row (j, k) the member-frame vector from the eye to the
+/// centre of cell i is a + i d (linear in i), the world-frame one aw + i c x.
+struct RowLine {
+  Vec3 a, d;
+};
+
+/// Conservative interval [t0, t1] of cell indices of a row whose centre lies within `dilate` (m)
+/// of the member's field of view and view sphere (dilate = 0: a superset of the view cells,
+/// widened by a cell for rounding). Returns false when empty.
+bool coneInterval(const RowLine& m, const Vec3& aw, double c, double tan_h, double k_v, bool wedge, bool vert,
+                  double max_d, double dilate, double& t0, double& t1) {
+  const auto halfPlane = [&](double a, double b, double off) {  // a + b t >= -off
+    if (std::abs(b) < 1e-12) {
+      if (a < -off - 1e-9) t1 = t0 - 1;
+      return;
+    }
+    const double t = (-off - a) / b;
+    if (b > 0)
+      t0 = std::max(t0, std::floor(t) - 1);
+    else
+      t1 = std::min(t1, std::ceil(t) + 1);
+  };
+  halfPlane(m.a.x(), m.d.x(), dilate);
+  if (wedge) {
+    const double off = dilate * std::sqrt(1 + tan_h * tan_h);
+    halfPlane(tan_h * m.a.x() - m.a.y(), tan_h * m.d.x() - m.d.y(), off);
+    halfPlane(tan_h * m.a.x() + m.a.y(), tan_h * m.d.x() + m.d.y(), off);
+    // Inside that wedge hypot(x, y) <= x / cos(half_h): |z| <= k x is necessary.
+    if (vert) {
+      const double offv = dilate * std::sqrt(1 + k_v * k_v);
+      halfPlane(k_v * m.a.x() - m.a.z(), k_v * m.d.x() - m.d.z(), offv);
+      halfPlane(k_v * m.a.x() + m.a.z(), k_v * m.d.x() + m.d.z(), offv);
+    }
+  }
+  // The view sphere: (x + t c)^2 <= R^2 - y^2 - z^2 along the row (world frame).
+  const double R = max_d + dilate;
+  const double r2 = R * R - aw.y() * aw.y() - aw.z() * aw.z();
+  if (r2 < 0) return false;
+  const double rr = std::sqrt(r2);
+  t0 = std::max(t0, std::floor((-rr - aw.x()) / c) - 1);
+  t1 = std::min(t1, std::ceil((rr - aw.x()) / c) + 1);
+  return t0 <= t1;
+}
+
+/// Light transmitted by the cells near the fans' fields of view (sc.light, 0 for occupied cells)
+/// and which of them receive at least `threshold` (`seen`). Per row only the cells within
+/// PerspectiveParams::see_cone_margin_cells of some member's view cone are computed; every other
+/// cell keeps light 1 (sc.light holds 1 outside a computation), so what enters the cone from
+/// outside it counts as unoccluded. Cells owned by the agent itself are transparent.
 template <class T>
-void propagate(const WorkspaceGrid& grid, const Vec3& eye, const int lo[3], const int hi[3], const T* own, T self_c,
-               T free_c, float threshold, SeeScratch& sc, Bitset& seen) {
+void propagate(const SeeContext& ctx, const SeeFan& fan, const T* own, T self_c, T free_c, float threshold,
+               SeeScratch& sc, Bitset& seen) {
+  const WorkspaceGrid& grid = ctx.grid;
+  const Vec3& eye = fan.eye;
+  const int* lo = fan.lo;
+  const int* hi = fan.hi;
   const auto& ws = grid.workspace();
   const auto dims = grid.dims();
   const double c = grid.cell();
@@ -116,10 +167,15 @@ void propagate(const WorkspaceGrid& grid, const Vec3& eye, const int lo[3], cons
   int e[3];
   for (int a = 0; a < 3; ++a) e[a] = static_cast<int>(std::floor((eye[a] - ws.min[a]) / c));
   for (int a = 0; a < 3; ++a) outwardOrder(e[a], lo[a], hi[a], sc.order[a]);
-  if (sc.light.size() != grid.cellCount()) sc.light.assign(grid.cellCount(), 0.0f);
+  if (sc.light.size() != grid.cellCount()) sc.light.assign(grid.cellCount(), 1.0f);
   seen.clear();
   float* light = sc.light.data();
   Bitset::Word* sw = seen.words().data();
+  const auto& sem = ctx.scene.agent(ctx.agent).model->semantics;
+  const double half_h = 0.5 * sem.fov_h, half_v = 0.5 * sem.fov_v;
+  const bool wedge = half_h < 0.5 * kPi - 1e-6, vert = half_v < 0.5 * kPi - 1e-6;
+  const double tan_h = wedge ? std::tan(half_h) : 0, k_v = wedge && vert ? std::tan(half_v) / std::cos(half_h) : 0;
+  const double dilate = ctx.params.see_cone_margin_cells * c;
   // Per axis and index: the step away from the eye (-1, 0, +1), the upwind weight |centre - eye|
   // (0 on the eye's own index) and whether the upwind neighbour lies in the grid.
   using Axis = SeeScratch::Axis;
@@ -133,22 +189,47 @@ void propagate(const WorkspaceGrid& grid, const Vec3& eye, const int lo[3], cons
   const int lo0 = lo[0], hi0 = hi[0], e0 = e[0];
   sc.wx.assign(static_cast<std::size_t>(dims[0]), 0.0f);
   sc.ones.assign(static_cast<std::size_t>(dims[0]), 1.0f);
+  sc.ra.resize(static_cast<std::size_t>(dims[0]));
+  sc.rb.resize(static_cast<std::size_t>(dims[0]));
   for (int i = lo0; i <= hi0; ++i) sc.wx[static_cast<std::size_t>(i)] = axis(0, i).w;
   const float* wx = sc.wx.data();
+  float* ra = sc.ra.data();
+  float* rb = sc.rb.data();
+  sc.spans.clear();
+  std::vector<RowLine> lines(fan.R_MW.size());
+  for (std::size_t m = 0; m < fan.R_MW.size(); ++m) lines[m].d = fan.R_MW[m].col(0) * c;
   for (int k : sc.order[2]) {
     const Axis az = axis(2, k);
     for (int j : sc.order[1]) {
       const Axis ay = axis(1, j);
       const std::ptrdiff_t row = j * nx + k * nxy;
+      // Cells of the row near some member's view cone.
+      const Vec3 aw = grid.center(static_cast<std::size_t>(row)) - eye;
+      double u0 = hi0 + 1, u1 = lo0 - 1;
+      for (std::size_t m = 0; m < lines.size(); ++m) {
+        lines[m].a = fan.R_MW[m] * aw;
+        double t0 = lo0, t1 = hi0;
+        if (coneInterval(lines[m], aw, c, tan_h, k_v, wedge, vert, ctx.params.max_view_distance, dilate, t0, t1)) {
+          u0 = std::min(u0, t0);
+          u1 = std::max(u1, t1);
+        }
+      }
+      const int i0 = std::max(lo0, static_cast<int>(u0)), i1 = std::min(hi0, static_cast<int>(u1));
+      if (i0 > i1) continue;
+      sc.spans.push_back({row + i0, row + i1});
       const float* ly = ay.s && ay.in ? light + row - ay.s * nx : sc.ones.data();
       const float* lz = az.s && az.in ? light + row - az.s * nxy : sc.ones.data();
-      const float wy = ay.w, wz = az.w;
-      // One cell from the light `gx` its x neighbour towards the eye passes on; returns what it
-      // passes on itself. Along a row this is the only dependency (the y and z neighbours' rows
-      // come earlier), so the division stays off the chain.
+      const float wy = ay.w, wz = az.w, wyz = wy + wz;
+      // Light received = ra * (what the x neighbour towards the eye passes on) + rb: the division
+      // and the y, z terms off the dependency chain along the row (this loop vectorises).
+      for (int i = i0; i <= i1; ++i) {
+        const float wsum = wx[i] + wyz;
+        const float inv = wsum > 0 ? 1.0f / wsum : 0.0f;
+        ra[i] = wx[i] * inv;
+        rb[i] = wsum > 0 ? (wy * ly[i] + wz * lz[i]) * inv : 1.0f;
+      }
       const auto cell = [&](int i, float gx) {
-        const float wsum = wx[i] + wy + wz;
-        const float l = wsum > 0 ? (wx[i] * gx + wy * ly[i] + wz * lz[i]) / wsum : 1.0f;
+        const float l = ra[i] * gx + rb[i];
         const auto idx = static_cast<std::size_t>(row + i);
         sw[idx >> 6] |= Bitset::Word{l >= threshold} << (idx & 63);
         const T o = own[idx];
@@ -156,27 +237,51 @@ void propagate(const WorkspaceGrid& grid, const Vec3& eye, const int lo[3], cons
         light[idx] = g;
         return g;
       };
-      if (e0 >= lo0 && e0 <= hi0) cell(e0, 0.0f);
-      const int a0 = std::max(lo0, e0 + 1), d0 = std::min(hi0, e0 - 1);
+      if (e0 >= i0 && e0 <= i1) cell(e0, 0.0f);
+      const int a0 = std::max(i0, e0 + 1), d0 = std::min(i1, e0 - 1);
       float g = a0 - 1 >= 0 ? light[row + a0 - 1] : 1.0f;
-      for (int i = a0; i <= hi0; ++i) g = cell(i, g);
+      for (int i = a0; i <= i1; ++i) g = cell(i, g);
       g = d0 + 1 < dims[0] ? light[row + d0 + 1] : 1.0f;
-      for (int i = d0; i >= lo0; --i) g = cell(i, g);
+      for (int i = d0; i >= i0; --i) g = cell(i, g);
     }
+  }
+}
+
+/// Restores light 1 on the cells a propagation computed.
+void resetLight(SeeScratch& sc) {
+  for (const auto& [a, b] : sc.spans) std::fill(sc.light.begin() + a, sc.light.begin() + b + 1, 1.0f);
+  sc.spans.clear();
+}
+
+/// Sets bits [a, b] of `out` where `src` is set (want = true) or clear (want = false), minus `skip`.
+inline void fillSpan(Bitset::Word* out, const Bitset::Word* src, const Bitset::Word* skip, std::size_t a, std::size_t b,
+                     bool want) {
+  for (std::size_t w = a >> 6; w <= (b >> 6); ++w) {
+    Bitset::Word m = ~Bitset::Word{0};
+    if (w == (a >> 6)) m &= ~Bitset::Word{0} << (a & 63);
+    if (w == (b >> 6)) m &= ~Bitset::Word{0} >> (63 - (b & 63));
+    out[w] |= m & (want ? src[w] : ~src[w]) & ~skip[w];
   }
 }
 
 /// One member's maps from the fan's `seen` cells: each cell of the region whose centre is in its
 /// field of view and view distance is visible when seen, occluded otherwise (the agent's own cells
-/// are neither); then the per-object cell counts and field-of-view fractions.
+/// are neither); then the per-object cell counts and field-of-view fractions. Per row the view
+/// cells form at most two intervals (the wedge and sphere are convex along a line, the vertical
+/// limit is a quadratic in the cell index); their ends are settled by the exact angle test and
+/// the intervals are filled a word at a time.
 template <class T>
 void classifyMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, const int lo[3], const int hi[3],
-                    const T* own, T self_c, const Bitset& seen, SeeResult& r) {
+                    const T* own, T self_c, const Bitset& seen, const Bitset& self_cells, SeeResult& r) {
+  (void)own;
+  (void)self_c;
   const WorkspaceGrid& grid = ctx.grid;
   const auto& sem = ctx.scene.agent(ctx.agent).model->semantics;
   const double half_h = 0.5 * sem.fov_h, half_v = 0.5 * sem.fov_v;
+  const bool wedge = half_h < 0.5 * kPi - 1e-6, vert = half_v < 0.5 * kPi - 1e-6;
   const double tan_h = half_h < 0.5 * kPi ? std::tan(half_h) : 1e300,
                tan_v = half_v < 0.5 * kPi ? std::tan(half_v) : 1e300;
+  const double k_v = wedge && vert ? tan_v / std::cos(half_h) * (1 + 1e-9) : 0;
   const double max_d2 = ctx.params.max_view_distance * ctx.params.max_view_distance;
   const std::size_t n = grid.cellCount();
   if (r.visible.size() != n)
@@ -190,54 +295,102 @@ void classifyMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, con
   Bitset::Word* vw = r.visible.words().data();
   Bitset::Word* ow = r.occluded.words().data();
   const Bitset::Word* sw = seen.words().data();
+  const Bitset::Word* skip = self_cells.words().data();
   const Mat3& R = fan.R_MW[k];
-  const Vec3 step_M = R.col(0) * grid.cell();
-  const Vec3 step_W = Vec3::UnitX() * grid.cell();
-  const double k_v = tan_v / std::cos(half_h) * (1 + 1e-9);
+  const double c = grid.cell();
+  RowLine line;
+  line.d = R.col(0) * c;
+  const double T2 = tan_v * tan_v;
+  const Vec3& dd = line.d;
+  // Quadratic coefficient of the vertical limit z^2 - tan_v^2 (x^2 + y^2) <= 0: one per member.
+  const double qa = dd.z() * dd.z() - T2 * (dd.x() * dd.x() + dd.y() * dd.y());
   for (int kz = lo[2]; kz <= hi[2]; ++kz)
     for (int j = lo[1]; j <= hi[1]; ++j) {
-      const std::size_t row = grid.index(lo[0], j, kz);
-      Vec3 v_W = grid.center(row) - fan.eye;
-      Vec3 v_M = R * v_W;
-      // Along the row the member-frame vector is linear in i: "in front" and the horizontal
-      // half angle are half-planes, so only an interval of the row (widened by a cell) is tested.
-      double t0 = 0, t1 = hi[0] - lo[0];
-      const auto halfPlane = [&](double a, double b) {  // a + b t >= 0
-        if (std::abs(b) < 1e-12) {
-          if (a < -1e-9) t1 = -1;
-          return;
-        }
-        const double t = -a / b;
-        if (b > 0)
-          t0 = std::max(t0, std::floor(t) - 1);
-        else
-          t1 = std::min(t1, std::ceil(t) + 1);
+      const std::size_t row = grid.index(0, j, kz);
+      const Vec3 aw = grid.center(row) - fan.eye;
+      line.a = R * aw;
+      double t0 = lo[0], t1 = hi[0];
+      if (!coneInterval(line, aw, c, tan_h, k_v, wedge, vert, ctx.params.max_view_distance, 0.0, t0, t1)) continue;
+      // The exact test of one cell (the reference's: inside the view sphere and the angles).
+      const auto in = [&](int i) {
+        const Vec3 v_W = aw + Vec3(i * c, 0, 0);
+        return v_W.squaredNorm() <= max_d2 && inFov(line.a + double(i) * dd, half_h, half_v, tan_h, tan_v);
       };
-      halfPlane(v_M.x(), step_M.x());
-      if (half_h < 0.5 * kPi - 1e-6) {
-        halfPlane(tan_h * v_M.x() - v_M.y(), tan_h * step_M.x() - step_M.y());
-        halfPlane(tan_h * v_M.x() + v_M.y(), tan_h * step_M.x() + step_M.y());
-        // Inside that wedge hypot(x, y) <= x / cos(half_h): |z| <= k x is necessary.
-        if (half_v < 0.5 * kPi - 1e-6) {
-          halfPlane(k_v * v_M.x() - v_M.z(), k_v * step_M.x() - step_M.z());
-          halfPlane(k_v * v_M.x() + v_M.z(), k_v * step_M.x() + step_M.z());
+      // Candidate pieces [p0, p1] of the row.
+      double pc[2][2];
+      int np = 0;
+      const auto add = [&](double a, double b) {
+        a = std::max(a, t0);
+        b = std::min(b, t1);
+        if (a <= b) {
+          pc[np][0] = a;
+          pc[np][1] = b;
+          ++np;
+        }
+      };
+      bool test_all = !vert || !wedge;
+      if (test_all) {
+        add(t0, t1);
+      } else {
+        const Vec3& a = line.a;
+        const double qb = 2 * (a.z() * dd.z() - T2 * (a.x() * dd.x() + a.y() * dd.y()));
+        const double qc = a.z() * a.z() - T2 * (a.x() * a.x() + a.y() * a.y());
+        if (std::abs(qa) < 1e-12) {
+          if (std::abs(qb) < 1e-12) {
+            if (qc <= 1e-12) add(t0, t1);
+          } else {
+            const double r0 = -qc / qb;
+            if (qb > 0)
+              add(t0, std::ceil(r0) + 1);
+            else
+              add(std::floor(r0) - 1, t1);
+          }
+        } else {
+          const double disc = qb * qb - 4 * qa * qc;
+          if (disc < 0) {
+            if (qa < 0) add(t0, t1);
+          } else {
+            const double sq = std::sqrt(disc);
+            double r1 = (-qb - sq) / (2 * qa), r2 = (-qb + sq) / (2 * qa);
+            if (r1 > r2) std::swap(r1, r2);
+            if (qa > 0) {
+              add(std::floor(r1) - 1, std::ceil(r2) + 1);
+            } else if (std::ceil(r2) - std::floor(r1) <= 4) {
+              add(t0, t1);  // a gap of a few cells: every cell is tested
+              test_all = true;
+            } else {
+              add(t0, std::ceil(r1) + 1);
+              add(std::floor(r2) - 1, t1);
+            }
+          }
         }
       }
-      // The view sphere: (x + t c)^2 <= max_d^2 - y^2 - z^2 along the row.
-      const double r2 = max_d2 - v_W.y() * v_W.y() - v_W.z() * v_W.z();
-      if (r2 < 0) continue;
-      const double c = grid.cell(), rr = std::sqrt(r2);
-      t0 = std::max(t0, std::floor((-rr - v_W.x()) / c) - 1);
-      t1 = std::min(t1, std::ceil((rr - v_W.x()) / c) + 1);
-      if (t0 > t1) continue;
-      v_W += step_W * t0;
-      v_M += step_M * t0;
-      for (int i = lo[0] + static_cast<int>(t0); i <= lo[0] + static_cast<int>(t1); ++i, v_W += step_W, v_M += step_M) {
-        if (v_W.squaredNorm() > max_d2 || !inFov(v_M, half_h, half_v, tan_h, tan_v)) continue;
-        const std::size_t idx = row + static_cast<std::size_t>(i - lo[0]);
-        if (own[idx] == self_c) continue;
-        const Bitset::Word b = Bitset::Word{1} << (idx & 63);
-        ((sw[idx >> 6] & b) ? vw : ow)[idx >> 6] |= b;
+      int prev_end = lo[0] - 1;
+      for (int q = 0; q < np; ++q) {
+        int s = static_cast<int>(pc[q][0]), e = static_cast<int>(pc[q][1]);
+        s = std::max(s, prev_end + 1);
+        e = std::min(e, hi[0]);
+        const int next_lo = q + 1 < np ? static_cast<int>(pc[q + 1][0]) : hi[0] + 1;
+        if (test_all) {
+          // No closed form (or a narrow gap may lie inside): every cell of the piece is tested.
+          for (int i = s; i <= e; ++i)
+            if (in(i)) {
+              const std::size_t idx = row + static_cast<std::size_t>(i);
+              if ((skip[idx >> 6] >> (idx & 63)) & 1u) continue;
+              const Bitset::Word b = Bitset::Word{1} << (idx & 63);
+              ((sw[idx >> 6] & b) ? vw : ow)[idx >> 6] |= b;
+            }
+          prev_end = e;
+          continue;
+        }
+        while (s <= e && !in(s)) ++s;
+        while (e >= s && !in(e)) --e;
+        if (s > e) continue;
+        while (s - 1 > prev_end && s - 1 >= lo[0] && in(s - 1)) --s;
+        while (e + 1 < next_lo && e + 1 <= hi[0] && in(e + 1)) ++e;
+        prev_end = e;
+        fillSpan(vw, sw, skip, row + static_cast<std::size_t>(s), row + static_cast<std::size_t>(e), true);
+        fillSpan(ow, sw, skip, row + static_cast<std::size_t>(s), row + static_cast<std::size_t>(e), false);
       }
     }
   // Field-of-view fraction (Eq. 4.3) as the solid angle of the object's visible cells over that of
@@ -271,19 +424,30 @@ void computeFan(const SeeContext& ctx, SeeFan& fan, SeeResult* const* res, SeeSc
   const std::int32_t self = static_cast<std::int32_t>(ctx.scene.agent(ctx.agent).entity.value());
   if (sc.seen.size() != grid.cellCount()) sc.seen = Bitset(grid.cellCount());
   const float th = static_cast<float>(ctx.params.see_light_threshold);
+  // The agent's own cells: neither visible nor occluded.
+  if (sc.self_cells.size() != grid.cellCount()) sc.self_cells = Bitset(grid.cellCount());
+  sc.self_cells.clear();
+  const SparseCells& mine = ctx.entity_cells[static_cast<std::size_t>(self)];
+  for (std::size_t q = 0; q < mine.word.size(); ++q)
+    for (Bitset::Word m = mine.mask[q]; m; m &= m - 1) {
+      const std::size_t idx =
+          static_cast<std::size_t>(mine.word[q]) * 64 + static_cast<std::size_t>(std::countr_zero(m));
+      if (grid.owners()[idx] == self) sc.self_cells.set(idx);
+    }
   // Owners as bytes when the scene is small (the grid then stays in cache), else as ints.
   if (!grid.ownerCodes().empty()) {
     const std::uint8_t* own = grid.ownerCodes().data();
     const auto self_c = static_cast<std::uint8_t>(self + 1);
-    propagate(grid, fan.eye, fan.lo, fan.hi, own, self_c, std::uint8_t{0}, th, sc, sc.seen);
+    propagate(ctx, fan, own, self_c, std::uint8_t{0}, th, sc, sc.seen);
     for (std::size_t k = 0; k < fan.members.size(); ++k)
-      classifyMember(ctx, fan, k, fan.lo, fan.hi, own, self_c, sc.seen, *res[k]);
+      classifyMember(ctx, fan, k, fan.lo, fan.hi, own, self_c, sc.seen, sc.self_cells, *res[k]);
   } else {
     const std::int32_t* own = grid.owners().data();
-    propagate(grid, fan.eye, fan.lo, fan.hi, own, self, WorkspaceGrid::kFree, th, sc, sc.seen);
+    propagate(ctx, fan, own, self, WorkspaceGrid::kFree, th, sc, sc.seen);
     for (std::size_t k = 0; k < fan.members.size(); ++k)
-      classifyMember(ctx, fan, k, fan.lo, fan.hi, own, self, sc.seen, *res[k]);
+      classifyMember(ctx, fan, k, fan.lo, fan.hi, own, self, sc.seen, sc.self_cells, *res[k]);
   }
+  resetLight(sc);
 }
 
 }  // namespace

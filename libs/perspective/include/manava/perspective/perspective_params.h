@@ -36,6 +36,10 @@ struct PerspectiveParams {
   /// voxels' silhouette, but voxels over-cover the shapes by up to a cell, so a lower value brings
   /// the edge back towards the shapes' (0.3: best agreement with the exact reference, issue 9).
   double see_light_threshold = 0.3;
+  /// The visibility propagation covers the cells within this many cells of a see-state's view
+  /// cone (light from farther out counts as unoccluded): 0 would let shadows cast from just
+  /// outside the cone's edge go missing; the propagation's cost grows with it (issue 9).
+  double see_cone_margin_cells = 2;
   /// See-states whose eye points lie closer than this share one visibility propagation (gaze only
   /// changes which cells fall in each state's field of view).
   double eye_share_distance = 1e-4;
@@ -76,6 +80,7 @@ struct PerspectiveParams {
     v("grid", p.grid);
     v("max_view_distance_m", p.max_view_distance, positive());
     v("see_light_threshold", p.see_light_threshold, range(0, 1, true));
+    v("see_cone_margin_cells", p.see_cone_margin_cells, range(0, 100));
     v("eye_share_distance_m", p.eye_share_distance, nonNegative());
     v("lean_step_deg", p.lean_step_rad, degrees(range(0, 45, true)));
     v("turn_step_deg", p.turn_step_rad, degrees(range(0, 45, true)));
