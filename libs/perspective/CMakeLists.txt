@@ -26,6 +26,9 @@ manava_test(perspective_incremental_test
   SOURCES test/incremental_test.cpp
   DEPS manava::perspective
   LABELS slow)
+manava_test(perspective_quirks_test
+  SOURCES test/quirks_test.cpp
+  DEPS manava::perspective)
 manava_test(perspective_defects2_test
   SOURCES test/defects2_test.cpp
   DEPS manava::perspective

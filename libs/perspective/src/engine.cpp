@@ -38,6 +38,8 @@ PerspectiveEngine::PerspectiveEngine(const world::Scene& scene, const Perspectiv
   grid_ = std::make_unique<WorkspaceGrid>(scene, params_.grid);
   timing_.grid_ms = sw.elapsedMs();
   impl_ = std::make_unique<Impl>(scene);
+  for (const world::Entity& e : scene.entities()) impl_->synced_pose.push_back(e.X_WE);
+  for (const world::Agent& a : scene.agents()) impl_->synced_agent.emplace_back(a.X_WB, a.q);
   agents_.resize(scene.agents().size());
   impl_->stencils.resize(scene.agents().size());
   for (std::size_t i = 0; i < scene.agents().size(); ++i) {
@@ -84,9 +86,18 @@ void finishAgent(const world::Scene& scene, const WorkspaceGrid& grid, const Per
   const world::Agent& agent = scene.agent(ap.agent);
   const std::size_t arms = agent.model->semantics.arms.size();
   if (rebuild_maps) {
+    // Cleared in place when the sizes match: no allocation on a warm recomputation.
+    const auto reset = [n](Bitset& b) {
+      if (b.size() != n)
+        b = Bitset(n);
+      else
+        b.clear();
+    };
     for (int L = 0; L < kMapLevels; ++L) {
-      ap.see_maps[static_cast<std::size_t>(L)] = Bitset(n);
-      ap.reach_maps[static_cast<std::size_t>(L)].assign(arms, Bitset(n));
+      reset(ap.see_maps[static_cast<std::size_t>(L)]);
+      auto& per_hand = ap.reach_maps[static_cast<std::size_t>(L)];
+      per_hand.resize(arms);
+      for (Bitset& b : per_hand) reset(b);
     }
     for (std::size_t k = 0; k < ap.see_states.size(); ++k) {
       const int L = static_cast<int>(ap.states[static_cast<std::size_t>(ap.see_states[k])].spec->level);
@@ -235,9 +246,35 @@ void PerspectiveEngine::recomputeAgent(std::size_t i, std::vector<VirtualState> 
   finishAgent(scene_, *grid_, params_, ap);
 }
 
+void PerspectiveEngine::syncScene() {
+  // Entities moved in the scene since the grid, collision and ray structures were last updated
+  // (moves not passed to update()): a full computation starts from the scene as it is now, like
+  // a fresh engine.
+  std::vector<bool> moved(scene_.entities().size(), false);
+  for (std::size_t e = 0; e < scene_.entities().size(); ++e)
+    moved[e] = !(scene_.entities()[e].X_WE.matrix() == impl_->synced_pose[e].matrix());
+  for (std::size_t i = 0; i < scene_.agents().size(); ++i) {
+    const world::Agent& a = scene_.agents()[i];
+    const auto& [X, q] = impl_->synced_agent[i];
+    if (!(a.X_WB.matrix() == X.matrix()) || a.q.size() != q.size() || a.q != q) moved[a.entity.value()] = true;
+  }
+  for (std::size_t e = 0; e < moved.size(); ++e)
+    if (moved[e]) syncEntity(EntityId(static_cast<std::uint32_t>(e)));
+}
+
+void PerspectiveEngine::syncEntity(EntityId e) {
+  grid_->updateEntity(scene_, e);
+  impl_->collision.updateEntity(scene_, e);
+  impl_->caster.updateEntity(scene_, e);
+  impl_->synced_pose[e.value()] = scene_.entity(e).X_WE;
+  for (std::size_t i = 0; i < scene_.agents().size(); ++i)
+    if (scene_.agents()[i].entity == e) impl_->synced_agent[i] = {scene_.agents()[i].X_WB, scene_.agents()[i].q};
+}
+
 void PerspectiveEngine::computeAll(const ComputeRequest& req) {
   Stopwatch total;
   double states_ms = 0;
+  syncScene();
   impl_->entity_boxes.clear();
   impl_->entity_cells.resize(scene_.entities().size());
   for (std::size_t e = 0; e < scene_.entities().size(); ++e) {
@@ -288,6 +325,9 @@ void PerspectiveEngine::update(const SceneChange& change) {
     touched |= grid_->updateEntity(scene_, e);
     impl_->collision.updateEntity(scene_, e);
     impl_->caster.updateEntity(scene_, e);
+    impl_->synced_pose[e.value()] = scene_.entity(e).X_WE;
+    for (std::size_t i = 0; i < scene_.agents().size(); ++i)
+      if (scene_.agents()[i].entity == e) impl_->synced_agent[i] = {scene_.agents()[i].X_WB, scene_.agents()[i].q};
     impl_->samples.build(scene_, e);
     impl_->entity_boxes[e.value()] = scene_.entityAabb(e);
     impl_->entity_cells[e.value()].build(grid_->cellsOf(e));

@@ -123,9 +123,7 @@ struct SeeScratch {
   };
   std::vector<float> wx, ones;  ///< per x index: upwind weight; 1 (light from outside the grid)
   std::vector<float> ra, rb;    ///< per x index of the current row: light = ra * upwind x + rb
-  std::vector<std::pair<std::ptrdiff_t, std::ptrdiff_t>> spans;  ///< cells computed [a, b], reset to 1 after
-  Bitset seen;                                                   ///< cells receiving enough light
-  Bitset self_cells;                                             ///< cells the agent owns
+  Bitset self_cells;            ///< cells the agent owns
 };
 
 /// See-states sharing an eye point: one visibility propagation serves them all (it does not
@@ -135,6 +133,15 @@ struct SeeFan {
   Vec3 eye = Vec3::Zero();
   std::vector<Mat3> R_MW;                       ///< [member]: world -> member eye frame
   int lo[3] = {0, 0, 0}, hi[3] = {-1, -1, -1};  ///< cell index box of its view region
+  int e[3] = {0, 0, 0};                         ///< the eye's cell
+  /// Cells of the light pass: per row (in the pass's order) the index range [i0, i1] near a view cone.
+  struct Span {
+    std::ptrdiff_t row;  ///< index of cell (0, j, k)
+    int j, k, i0, i1;
+  };
+  std::vector<Span> spans;
+  std::vector<float> light;  ///< the pass's light on the span cells, in span order (for updates)
+  Bitset seen;               ///< cells receiving enough light
 };
 struct SeeFans {
   std::vector<SeeFan> fans;
@@ -259,5 +266,9 @@ struct PerspectiveEngine::Impl {
   std::vector<Aabb> swept;                                  ///< [agent]: upper-torso bounds over the state sweeps
   detail::SeeScratch see_scratch;
   std::vector<Aabb> entity_boxes;  ///< at the last computation, for change tests
+  /// What the grid, collision and ray structures were built or last updated from: entity poses
+  /// and agent bases and joints (computeAll() brings them up to date with the scene).
+  std::vector<Pose> synced_pose;
+  std::vector<std::pair<Pose, Eigen::VectorXd>> synced_agent;
 };
 }  // namespace manava::perspective

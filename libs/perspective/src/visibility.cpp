@@ -8,8 +8,10 @@
 // view distance. The cost is one pass over the cells of the view region per eye point, whatever
 // the angular resolution; object verdicts are not taken from here (object_rays.cpp, exact).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "engine_internal.h"
 #include "manava/world/shape.h"
@@ -113,8 +115,23 @@ struct RowLine {
 /// Conservative interval [t0, t1] of cell indices of a row whose centre lies within `dilate` (m)
 /// of the member's field of view and view sphere (dilate = 0: a superset of the view cells,
 /// widened by a cell for rounding). Returns false when empty.
-bool coneInterval(const RowLine& m, const Vec3& aw, double c, double tan_h, double k_v, bool wedge, bool vert,
-                  double max_d, double dilate, double& t0, double& t1) {
+struct Cone {
+  double tan_h = 0, k_v = 0;
+  bool wedge = false, vert = false;
+  double max_d = 0, dilate = 0;
+  double off_h = 0, off_v = 0;  ///< dilate scaled to the wedge and vertical planes' normals
+  Cone(double tan_h_, double k_v_, bool wedge_, bool vert_, double max_d_, double dilate_)
+      : tan_h(tan_h_),
+        k_v(k_v_),
+        wedge(wedge_),
+        vert(vert_),
+        max_d(max_d_),
+        dilate(dilate_),
+        off_h(dilate_ * std::sqrt(1 + tan_h_ * tan_h_)),
+        off_v(dilate_ * std::sqrt(1 + k_v_ * k_v_)) {}
+};
+
+bool coneInterval(const RowLine& m, const Vec3& aw, double c, const Cone& k, double& t0, double& t1) {
   const auto halfPlane = [&](double a, double b, double off) {  // a + b t >= -off
     if (std::abs(b) < 1e-12) {
       if (a < -off - 1e-9) t1 = t0 - 1;
@@ -126,20 +143,21 @@ bool coneInterval(const RowLine& m, const Vec3& aw, double c, double tan_h, doub
     else
       t1 = std::min(t1, std::ceil(t) + 1);
   };
-  halfPlane(m.a.x(), m.d.x(), dilate);
-  if (wedge) {
-    const double off = dilate * std::sqrt(1 + tan_h * tan_h);
-    halfPlane(tan_h * m.a.x() - m.a.y(), tan_h * m.d.x() - m.d.y(), off);
-    halfPlane(tan_h * m.a.x() + m.a.y(), tan_h * m.d.x() + m.d.y(), off);
+  halfPlane(m.a.x(), m.d.x(), k.dilate);
+  if (k.wedge) {
+    const double th = k.tan_h;
+    halfPlane(th * m.a.x() - m.a.y(), th * m.d.x() - m.d.y(), k.off_h);
+    halfPlane(th * m.a.x() + m.a.y(), th * m.d.x() + m.d.y(), k.off_h);
     // Inside that wedge hypot(x, y) <= x / cos(half_h): |z| <= k x is necessary.
-    if (vert) {
-      const double offv = dilate * std::sqrt(1 + k_v * k_v);
-      halfPlane(k_v * m.a.x() - m.a.z(), k_v * m.d.x() - m.d.z(), offv);
-      halfPlane(k_v * m.a.x() + m.a.z(), k_v * m.d.x() + m.d.z(), offv);
+    if (k.vert) {
+      const double kv = k.k_v;
+      halfPlane(kv * m.a.x() - m.a.z(), kv * m.d.x() - m.d.z(), k.off_v);
+      halfPlane(kv * m.a.x() + m.a.z(), kv * m.d.x() + m.d.z(), k.off_v);
     }
   }
+  if (t0 > t1) return false;
   // The view sphere: (x + t c)^2 <= R^2 - y^2 - z^2 along the row (world frame).
-  const double R = max_d + dilate;
+  const double R = k.max_d + k.dilate;
   const double r2 = R * R - aw.y() * aw.y() - aw.z() * aw.z();
   if (r2 < 0) return false;
   const double rr = std::sqrt(r2);
@@ -148,34 +166,62 @@ bool coneInterval(const RowLine& m, const Vec3& aw, double c, double tan_h, doub
   return t0 <= t1;
 }
 
-/// Light transmitted by the cells near the fans' fields of view (sc.light, 0 for occupied cells)
-/// and which of them receive at least `threshold` (`seen`). Per row only the cells within
-/// PerspectiveParams::see_cone_margin_cells of some member's view cone are computed; every other
-/// cell keeps light 1 (sc.light holds 1 outside a computation), so what enters the cone from
-/// outside it counts as unoccluded. Cells owned by the agent itself are transparent.
-template <class T>
-void propagate(const SeeContext& ctx, const SeeFan& fan, const T* own, T self_c, T free_c, float threshold,
-               SeeScratch& sc, Bitset& seen) {
+/// The cells the light pass covers, per row of the fan's region in the pass's order (rows by z,
+/// then y, outward from the eye): those within PerspectiveParams::see_cone_margin_cells of some
+/// member's view cone. Light from farther out counts as unoccluded.
+void buildSpans(const SeeContext& ctx, SeeFan& fan, SeeScratch& sc) {
   const WorkspaceGrid& grid = ctx.grid;
-  const Vec3& eye = fan.eye;
-  const int* lo = fan.lo;
-  const int* hi = fan.hi;
   const auto& ws = grid.workspace();
   const auto dims = grid.dims();
   const double c = grid.cell();
   const std::ptrdiff_t nx = dims[0], nxy = static_cast<std::ptrdiff_t>(dims[0]) * dims[1];
-  int e[3];
-  for (int a = 0; a < 3; ++a) e[a] = static_cast<int>(std::floor((eye[a] - ws.min[a]) / c));
-  for (int a = 0; a < 3; ++a) outwardOrder(e[a], lo[a], hi[a], sc.order[a]);
-  if (sc.light.size() != grid.cellCount()) sc.light.assign(grid.cellCount(), 1.0f);
-  seen.clear();
-  float* light = sc.light.data();
-  Bitset::Word* sw = seen.words().data();
+  for (int a = 0; a < 3; ++a) fan.e[a] = static_cast<int>(std::floor((fan.eye[a] - ws.min[a]) / c));
+  for (int a = 1; a < 3; ++a) outwardOrder(fan.e[a], fan.lo[a], fan.hi[a], sc.order[a]);
   const auto& sem = ctx.scene.agent(ctx.agent).model->semantics;
   const double half_h = 0.5 * sem.fov_h, half_v = 0.5 * sem.fov_v;
   const bool wedge = half_h < 0.5 * kPi - 1e-6, vert = half_v < 0.5 * kPi - 1e-6;
   const double tan_h = wedge ? std::tan(half_h) : 0, k_v = wedge && vert ? std::tan(half_v) / std::cos(half_h) : 0;
-  const double dilate = ctx.params.see_cone_margin_cells * c;
+  const Cone cone(tan_h, k_v, wedge, vert, ctx.params.max_view_distance, ctx.params.see_cone_margin_cells * c);
+  std::array<RowLine, 64> line_of;  // groupByEye: at most 64 members
+  const std::span<RowLine> lines(line_of.data(), std::min<std::size_t>(fan.R_MW.size(), line_of.size()));
+  for (std::size_t m = 0; m < lines.size(); ++m) lines[m].d = fan.R_MW[m].col(0) * c;
+  fan.spans.clear();
+  for (int k : sc.order[2])
+    for (int j : sc.order[1]) {
+      const std::ptrdiff_t row = j * nx + k * nxy;
+      const Vec3 aw = grid.center(static_cast<std::size_t>(row)) - fan.eye;
+      double u0 = fan.hi[0] + 1, u1 = fan.lo[0] - 1;
+      for (std::size_t m = 0; m < lines.size(); ++m) {
+        lines[m].a = fan.R_MW[m] * aw;
+        double t0 = fan.lo[0], t1 = fan.hi[0];
+        if (coneInterval(lines[m], aw, c, cone, t0, t1)) {
+          u0 = std::min(u0, t0);
+          u1 = std::max(u1, t1);
+        }
+      }
+      const int i0 = std::max(fan.lo[0], static_cast<int>(u0)), i1 = std::min(fan.hi[0], static_cast<int>(u1));
+      if (i0 <= i1) fan.spans.push_back({row, j, k, i0, i1});
+    }
+}
+
+/// Light transmitted by the span cells inside the index box [b0, b1] (sc.light, 0 for occupied
+/// cells) and which of them receive at least `threshold` (fan.seen). The light upwind of each cell
+/// is what its neighbours towards the eye pass on: computed just before in this pass or left in
+/// sc.light (1 outside the spans), so a pass over a box holding every changed cell and everything
+/// beyond it from the eye gives the same values as a pass over everything. Cells owned by the
+/// agent itself are transparent.
+template <class T>
+void sweep(const WorkspaceGrid& grid, SeeFan& fan, const T* own, T self_c, T free_c, float threshold, SeeScratch& sc,
+           const int b0[3], const int b1[3]) {
+  const Vec3& eye = fan.eye;
+  const auto& ws = grid.workspace();
+  const auto dims = grid.dims();
+  const double c = grid.cell();
+  const std::ptrdiff_t nx = dims[0], nxy = static_cast<std::ptrdiff_t>(dims[0]) * dims[1];
+  const int* e = fan.e;
+  if (sc.light.size() != grid.cellCount()) sc.light.assign(grid.cellCount(), 1.0f);
+  float* light = sc.light.data();
+  Bitset::Word* sw = fan.seen.words().data();
   // Per axis and index: the step away from the eye (-1, 0, +1), the upwind weight |centre - eye|
   // (0 on the eye's own index) and whether the upwind neighbour lies in the grid.
   using Axis = SeeScratch::Axis;
@@ -186,71 +232,70 @@ void propagate(const SeeContext& ctx, const SeeFan& fan, const T* own, T self_c,
   };
   // Per x index the upwind weight (0 on the eye's index); rows of ones stand for the light
   // entering from outside the grid.
-  const int lo0 = lo[0], hi0 = hi[0], e0 = e[0];
+  const int e0 = e[0];
   sc.wx.assign(static_cast<std::size_t>(dims[0]), 0.0f);
   sc.ones.assign(static_cast<std::size_t>(dims[0]), 1.0f);
   sc.ra.resize(static_cast<std::size_t>(dims[0]));
   sc.rb.resize(static_cast<std::size_t>(dims[0]));
-  for (int i = lo0; i <= hi0; ++i) sc.wx[static_cast<std::size_t>(i)] = axis(0, i).w;
+  for (int i = fan.lo[0]; i <= fan.hi[0]; ++i) sc.wx[static_cast<std::size_t>(i)] = axis(0, i).w;
   const float* wx = sc.wx.data();
   float* ra = sc.ra.data();
   float* rb = sc.rb.data();
-  sc.spans.clear();
-  std::vector<RowLine> lines(fan.R_MW.size());
-  for (std::size_t m = 0; m < fan.R_MW.size(); ++m) lines[m].d = fan.R_MW[m].col(0) * c;
-  for (int k : sc.order[2]) {
-    const Axis az = axis(2, k);
-    for (int j : sc.order[1]) {
-      const Axis ay = axis(1, j);
-      const std::ptrdiff_t row = j * nx + k * nxy;
-      // Cells of the row near some member's view cone.
-      const Vec3 aw = grid.center(static_cast<std::size_t>(row)) - eye;
-      double u0 = hi0 + 1, u1 = lo0 - 1;
-      for (std::size_t m = 0; m < lines.size(); ++m) {
-        lines[m].a = fan.R_MW[m] * aw;
-        double t0 = lo0, t1 = hi0;
-        if (coneInterval(lines[m], aw, c, tan_h, k_v, wedge, vert, ctx.params.max_view_distance, dilate, t0, t1)) {
-          u0 = std::min(u0, t0);
-          u1 = std::max(u1, t1);
-        }
-      }
-      const int i0 = std::max(lo0, static_cast<int>(u0)), i1 = std::min(hi0, static_cast<int>(u1));
-      if (i0 > i1) continue;
-      sc.spans.push_back({row + i0, row + i1});
-      const float* ly = ay.s && ay.in ? light + row - ay.s * nx : sc.ones.data();
-      const float* lz = az.s && az.in ? light + row - az.s * nxy : sc.ones.data();
-      const float wy = ay.w, wz = az.w, wyz = wy + wz;
-      // Light received = ra * (what the x neighbour towards the eye passes on) + rb: the division
-      // and the y, z terms off the dependency chain along the row (this loop vectorises).
-      for (int i = i0; i <= i1; ++i) {
-        const float wsum = wx[i] + wyz;
-        const float inv = wsum > 0 ? 1.0f / wsum : 0.0f;
-        ra[i] = wx[i] * inv;
-        rb[i] = wsum > 0 ? (wy * ly[i] + wz * lz[i]) * inv : 1.0f;
-      }
-      const auto cell = [&](int i, float gx) {
-        const float l = ra[i] * gx + rb[i];
-        const auto idx = static_cast<std::size_t>(row + i);
-        sw[idx >> 6] |= Bitset::Word{l >= threshold} << (idx & 63);
-        const T o = own[idx];
-        const float g = (o == free_c || o == self_c) ? l : 0.0f;
-        light[idx] = g;
-        return g;
-      };
-      if (e0 >= i0 && e0 <= i1) cell(e0, 0.0f);
-      const int a0 = std::max(i0, e0 + 1), d0 = std::min(i1, e0 - 1);
-      float g = a0 - 1 >= 0 ? light[row + a0 - 1] : 1.0f;
-      for (int i = a0; i <= i1; ++i) g = cell(i, g);
-      g = d0 + 1 < dims[0] ? light[row + d0 + 1] : 1.0f;
-      for (int i = d0; i >= i0; --i) g = cell(i, g);
+  for (const SeeFan::Span& sp : fan.spans) {
+    if (sp.j < b0[1] || sp.j > b1[1] || sp.k < b0[2] || sp.k > b1[2]) continue;
+    const int i0 = std::max(sp.i0, b0[0]), i1 = std::min(sp.i1, b1[0]);
+    if (i0 > i1) continue;
+    const Axis ay = axis(1, sp.j), az = axis(2, sp.k);
+    const std::ptrdiff_t row = sp.row;
+    const float* ly = ay.s && ay.in ? light + row - ay.s * nx : sc.ones.data();
+    const float* lz = az.s && az.in ? light + row - az.s * nxy : sc.ones.data();
+    const float wy = ay.w, wz = az.w, wyz = wy + wz;
+    // Light received = ra * (what the x neighbour towards the eye passes on) + rb: the division
+    // and the y, z terms off the dependency chain along the row (this loop vectorises).
+    for (int i = i0; i <= i1; ++i) {
+      const float wsum = wx[i] + wyz;
+      const float inv = wsum > 0 ? 1.0f / wsum : 0.0f;
+      ra[i] = wx[i] * inv;
+      rb[i] = wsum > 0 ? (wy * ly[i] + wz * lz[i]) * inv : 1.0f;
     }
+    const auto cell = [&](int i, float gx) {
+      const float l = ra[i] * gx + rb[i];
+      const auto idx = static_cast<std::size_t>(row + i);
+      const Bitset::Word m = Bitset::Word{1} << (idx & 63);
+      sw[idx >> 6] = (sw[idx >> 6] & ~m) | (l >= threshold ? m : 0);
+      const T o = own[idx];
+      const float g = (o == free_c || o == self_c) ? l : 0.0f;
+      light[idx] = g;
+      return g;
+    };
+    if (e0 >= i0 && e0 <= i1) cell(e0, 0.0f);
+    const int a0 = std::max(i0, e0 + 1), d0 = std::min(i1, e0 - 1);
+    float g = a0 - 1 >= 0 ? light[row + a0 - 1] : 1.0f;
+    for (int i = a0; i <= i1; ++i) g = cell(i, g);
+    g = d0 + 1 < dims[0] ? light[row + d0 + 1] : 1.0f;
+    for (int i = d0; i >= i0; --i) g = cell(i, g);
   }
 }
 
-/// Restores light 1 on the cells a propagation computed.
-void resetLight(SeeScratch& sc) {
-  for (const auto& [a, b] : sc.spans) std::fill(sc.light.begin() + a, sc.light.begin() + b + 1, 1.0f);
-  sc.spans.clear();
+/// Keeps the fan's span light (for later passes over a part of it) and restores light 1 there.
+void storeLight(SeeFan& fan, SeeScratch& sc) {
+  fan.light.clear();
+  for (const SeeFan::Span& sp : fan.spans) {
+    const auto a = sc.light.begin() + sp.row + sp.i0, b = sc.light.begin() + sp.row + sp.i1 + 1;
+    fan.light.insert(fan.light.end(), a, b);
+    std::fill(a, b, 1.0f);
+  }
+}
+/// Puts the fan's kept span light back into sc.light.
+void loadLight(const SeeFan& fan, SeeScratch& sc, std::size_t cells) {
+  if (sc.light.size() != cells) sc.light.assign(cells, 1.0f);
+  std::size_t q = 0;
+  for (const SeeFan::Span& sp : fan.spans) {
+    const std::size_t n = static_cast<std::size_t>(sp.i1 - sp.i0 + 1);
+    std::copy(fan.light.begin() + static_cast<std::ptrdiff_t>(q),
+              fan.light.begin() + static_cast<std::ptrdiff_t>(q + n), sc.light.begin() + sp.row + sp.i0);
+    q += n;
+  }
 }
 
 /// Sets bits [a, b] of `out` where `src` is set (want = true) or clear (want = false), minus `skip`.
@@ -264,17 +309,42 @@ inline void fillSpan(Bitset::Word* out, const Bitset::Word* src, const Bitset::W
   }
 }
 
+/// Per object: its visible cells and field-of-view fraction (Eq. 4.3) as the solid angle of
+/// those cells over that of the field of view (each cell ~ cell² / distance²).
+void countObjects(const SeeContext& ctx, const SeeFan& fan, SeeResult& r) {
+  const WorkspaceGrid& grid = ctx.grid;
+  const auto& sem = ctx.scene.agent(ctx.agent).model->semantics;
+  const double half_h = 0.5 * sem.fov_h, half_v = 0.5 * sem.fov_v;
+  const Bitset::Word* vw = r.visible.words().data();
+  const std::size_t ne = ctx.scene.entities().size();
+  const double fov_sr = 4.0 * half_h * std::sin(std::min(half_v, 0.5 * kPi));
+  const double c2 = grid.cell() * grid.cell();
+  r.objects.resize(ne);
+  for (std::size_t e = 0; e < ne; ++e) {
+    ObjectSee& o = r.objects[e];
+    const SparseCells& sc = ctx.entity_cells[e];
+    int count = 0;
+    double sr = 0;
+    for (std::size_t q = 0; q < sc.word.size(); ++q)
+      for (Bitset::Word m = sc.mask[q] & vw[sc.word[q]]; m; m &= m - 1) {
+        const std::size_t idx =
+            static_cast<std::size_t>(sc.word[q]) * 64 + static_cast<std::size_t>(std::countr_zero(m));
+        ++count;
+        sr += c2 / std::max((grid.center(idx) - fan.eye).squaredNorm(), c2);
+      }
+    o.visible_cells = count;
+    o.fov_fraction = fov_sr > 0 ? std::min(1.0, sr / fov_sr) : 0.0;
+  }
+}
+
 /// One member's maps from the fan's `seen` cells: each cell of the region whose centre is in its
 /// field of view and view distance is visible when seen, occluded otherwise (the agent's own cells
 /// are neither); then the per-object cell counts and field-of-view fractions. Per row the view
 /// cells form at most two intervals (the wedge and sphere are convex along a line, the vertical
 /// limit is a quadratic in the cell index); their ends are settled by the exact angle test and
 /// the intervals are filled a word at a time.
-template <class T>
 void classifyMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, const int lo[3], const int hi[3],
-                    const T* own, T self_c, const Bitset& seen, const Bitset& self_cells, SeeResult& r) {
-  (void)own;
-  (void)self_c;
+                    const Bitset& seen, const Bitset& self_cells, SeeResult& r) {
   const WorkspaceGrid& grid = ctx.grid;
   const auto& sem = ctx.scene.agent(ctx.agent).model->semantics;
   const double half_h = 0.5 * sem.fov_h, half_v = 0.5 * sem.fov_v;
@@ -304,13 +374,14 @@ void classifyMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, con
   const Vec3& dd = line.d;
   // Quadratic coefficient of the vertical limit z^2 - tan_v^2 (x^2 + y^2) <= 0: one per member.
   const double qa = dd.z() * dd.z() - T2 * (dd.x() * dd.x() + dd.y() * dd.y());
+  const Cone cone(tan_h, k_v, wedge, vert, ctx.params.max_view_distance, 0.0);
   for (int kz = lo[2]; kz <= hi[2]; ++kz)
     for (int j = lo[1]; j <= hi[1]; ++j) {
       const std::size_t row = grid.index(0, j, kz);
       const Vec3 aw = grid.center(row) - fan.eye;
       line.a = R * aw;
       double t0 = lo[0], t1 = hi[0];
-      if (!coneInterval(line, aw, c, tan_h, k_v, wedge, vert, ctx.params.max_view_distance, 0.0, t0, t1)) continue;
+      if (!coneInterval(line, aw, c, cone, t0, t1)) continue;
       // The exact test of one cell (the reference's: inside the view sphere and the angles).
       const auto in = [&](int i) {
         const Vec3 v_W = aw + Vec3(i * c, 0, 0);
@@ -393,38 +464,13 @@ void classifyMember(const SeeContext& ctx, const SeeFan& fan, std::size_t k, con
         fillSpan(ow, sw, skip, row + static_cast<std::size_t>(s), row + static_cast<std::size_t>(e), false);
       }
     }
-  // Field-of-view fraction (Eq. 4.3) as the solid angle of the object's visible cells over that of
-  // the field of view (each cell ~ cell² / distance²).
-  const std::size_t ne = ctx.scene.entities().size();
-  const double fov_sr = 4.0 * half_h * std::sin(std::min(half_v, 0.5 * kPi));
-  const double c2 = grid.cell() * grid.cell();
-  r.objects.resize(ne);
-  for (std::size_t e = 0; e < ne; ++e) {
-    ObjectSee& o = r.objects[e];
-    const SparseCells& sc = ctx.entity_cells[e];
-    int count = 0;
-    double sr = 0;
-    for (std::size_t q = 0; q < sc.word.size(); ++q)
-      for (Bitset::Word m = sc.mask[q] & vw[sc.word[q]]; m; m &= m - 1) {
-        const std::size_t idx =
-            static_cast<std::size_t>(sc.word[q]) * 64 + static_cast<std::size_t>(std::countr_zero(m));
-        ++count;
-        sr += c2 / std::max((grid.center(idx) - fan.eye).squaredNorm(), c2);
-      }
-    o.visible_cells = count;
-    o.fov_fraction = fov_sr > 0 ? std::min(1.0, sr / fov_sr) : 0.0;
-  }
+  countObjects(ctx, fan, r);
 }
 
-/// The maps of every member of one fan (results res[k] for member k).
-void computeFan(const SeeContext& ctx, SeeFan& fan, SeeResult* const* res, SeeScratch& sc) {
+/// The agent's own cells (neither visible nor occluded) into sc.self_cells.
+void selfCells(const SeeContext& ctx, SeeScratch& sc) {
   const WorkspaceGrid& grid = ctx.grid;
-  const auto& sem = ctx.scene.agent(ctx.agent).model->semantics;
-  viewRegion(grid, fan, 0.5 * sem.fov_h, 0.5 * sem.fov_v, ctx.params.max_view_distance, fan.lo, fan.hi);
   const std::int32_t self = static_cast<std::int32_t>(ctx.scene.agent(ctx.agent).entity.value());
-  if (sc.seen.size() != grid.cellCount()) sc.seen = Bitset(grid.cellCount());
-  const float th = static_cast<float>(ctx.params.see_light_threshold);
-  // The agent's own cells: neither visible nor occluded.
   if (sc.self_cells.size() != grid.cellCount()) sc.self_cells = Bitset(grid.cellCount());
   sc.self_cells.clear();
   const SparseCells& mine = ctx.entity_cells[static_cast<std::size_t>(self)];
@@ -434,20 +480,76 @@ void computeFan(const SeeContext& ctx, SeeFan& fan, SeeResult* const* res, SeeSc
           static_cast<std::size_t>(mine.word[q]) * 64 + static_cast<std::size_t>(std::countr_zero(m));
       if (grid.owners()[idx] == self) sc.self_cells.set(idx);
     }
-  // Owners as bytes when the scene is small (the grid then stays in cache), else as ints.
-  if (!grid.ownerCodes().empty()) {
-    const std::uint8_t* own = grid.ownerCodes().data();
-    const auto self_c = static_cast<std::uint8_t>(self + 1);
-    propagate(ctx, fan, own, self_c, std::uint8_t{0}, th, sc, sc.seen);
-    for (std::size_t k = 0; k < fan.members.size(); ++k)
-      classifyMember(ctx, fan, k, fan.lo, fan.hi, own, self_c, sc.seen, sc.self_cells, *res[k]);
-  } else {
-    const std::int32_t* own = grid.owners().data();
-    propagate(ctx, fan, own, self, WorkspaceGrid::kFree, th, sc, sc.seen);
-    for (std::size_t k = 0; k < fan.members.size(); ++k)
-      classifyMember(ctx, fan, k, fan.lo, fan.hi, own, self, sc.seen, sc.self_cells, *res[k]);
+}
+
+/// The light pass over the box [b0, b1] with the grid's owner codes (bytes when the scene is
+/// small, so the grid stays in cache; else ints).
+void sweepOwners(const SeeContext& ctx, SeeFan& fan, SeeScratch& sc, const int b0[3], const int b1[3]) {
+  const WorkspaceGrid& grid = ctx.grid;
+  const std::int32_t self = static_cast<std::int32_t>(ctx.scene.agent(ctx.agent).entity.value());
+  const float th = static_cast<float>(ctx.params.see_light_threshold);
+  if (!grid.ownerCodes().empty())
+    sweep(grid, fan, grid.ownerCodes().data(), static_cast<std::uint8_t>(self + 1), std::uint8_t{0}, th, sc, b0, b1);
+  else
+    sweep(grid, fan, grid.owners().data(), self, WorkspaceGrid::kFree, th, sc, b0, b1);
+}
+
+/// The maps of every member of one fan (results res[k] for member k).
+void computeFan(const SeeContext& ctx, SeeFan& fan, SeeResult* const* res, SeeScratch& sc) {
+  const WorkspaceGrid& grid = ctx.grid;
+  const auto& sem = ctx.scene.agent(ctx.agent).model->semantics;
+  viewRegion(grid, fan, 0.5 * sem.fov_h, 0.5 * sem.fov_v, ctx.params.max_view_distance, fan.lo, fan.hi);
+  if (fan.seen.size() != grid.cellCount())
+    fan.seen = Bitset(grid.cellCount());
+  else
+    fan.seen.clear();
+  buildSpans(ctx, fan, sc);
+  sweepOwners(ctx, fan, sc, fan.lo, fan.hi);
+  for (std::size_t k = 0; k < fan.members.size(); ++k)
+    classifyMember(ctx, fan, k, fan.lo, fan.hi, fan.seen, sc.self_cells, *res[k]);
+  storeLight(fan, sc);
+}
+
+/// After the cells inside the index box [c0, c1] changed owner: the light pass over the cells
+/// that depend on them (the box and everything beyond it from the eye, per axis), then the view
+/// cells there of every member take the new seen bits. Returns whether any cell was recomputed.
+bool updateFan(const SeeContext& ctx, SeeFan& fan, SeeResult* const* res, SeeScratch& sc, const int c0[3],
+               const int c1[3]) {
+  int b0[3], b1[3];
+  for (int a = 0; a < 3; ++a) {
+    b0[a] = c1[a] < fan.e[a] ? fan.lo[a] : c0[a] > fan.e[a] ? c0[a] : fan.lo[a];
+    b1[a] = c1[a] < fan.e[a] ? c1[a] : c0[a] > fan.e[a] ? fan.hi[a] : fan.hi[a];
+    b0[a] = std::max(b0[a], fan.lo[a]);
+    b1[a] = std::min(b1[a], fan.hi[a]);
+    if (b0[a] > b1[a]) return false;
   }
-  resetLight(sc);
+  loadLight(fan, sc, ctx.grid.cellCount());
+  sweepOwners(ctx, fan, sc, b0, b1);
+  storeLight(fan, sc);
+  const Bitset::Word* sw = fan.seen.words().data();
+  bool any = false;
+  for (std::size_t k = 0; k < fan.members.size(); ++k) {
+    Bitset::Word* vw = res[k]->visible.words().data();
+    Bitset::Word* ow = res[k]->occluded.words().data();
+    for (const SeeFan::Span& sp : fan.spans) {
+      if (sp.j < b0[1] || sp.j > b1[1] || sp.k < b0[2] || sp.k > b1[2]) continue;
+      const int i0 = std::max(sp.i0, b0[0]), i1 = std::min(sp.i1, b1[0]);
+      if (i0 > i1) continue;
+      any = true;
+      const auto a = static_cast<std::size_t>(sp.row + i0), b = static_cast<std::size_t>(sp.row + i1);
+      for (std::size_t w = a >> 6; w <= (b >> 6); ++w) {
+        Bitset::Word m = ~Bitset::Word{0};
+        if (w == (a >> 6)) m &= ~Bitset::Word{0} << (a & 63);
+        if (w == (b >> 6)) m &= ~Bitset::Word{0} >> (63 - (b & 63));
+        // The view cells are fixed (the field of view did not move): only their class changes.
+        const Bitset::Word view = (vw[w] | ow[w]) & m;
+        vw[w] = (vw[w] & ~m) | (view & sw[w]);
+        ow[w] = (ow[w] & ~m) | (view & ~sw[w]);
+      }
+    }
+    countObjects(ctx, fan, *res[k]);
+  }
+  return any;
 }
 
 }  // namespace
@@ -457,6 +559,7 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
   const auto groups = groupByEye(states, which, ctx.params.eye_share_distance);
   fans_out.fans.resize(groups.size());
   fans_out.valid = true;
+  selfCells(ctx, sc);
   std::vector<SeeResult*> res;
   for (std::size_t gi = 0; gi < groups.size(); ++gi) {
     SeeFan& fan = fans_out.fans[gi];
@@ -475,23 +578,25 @@ void computeSee(const SeeContext& ctx, const std::vector<VirtualState>& states, 
 bool updateSee(const SeeContext& ctx, const Aabb& box, SeeFans& fans, SeeScratch& sc,
                const std::vector<SeeResult*>& result_of, std::vector<int>& changed) {
   const auto& ws = ctx.grid.workspace();
+  const auto dims = ctx.grid.dims();
   const double c = ctx.grid.cell();
+  // The changed cells' index box.
+  int c0[3], c1[3];
+  for (int a = 0; a < 3; ++a) {
+    c0[a] = std::max(0, static_cast<int>(std::floor((box.min[a] - ws.min[a]) / c)));
+    c1[a] = std::min(dims[static_cast<std::size_t>(a)] - 1, static_cast<int>(std::floor((box.max[a] - ws.min[a]) / c)));
+    if (c0[a] > c1[a]) return true;
+  }
   std::vector<SeeResult*> res;
   for (SeeFan& fan : fans.fans) {
-    // Light flows away from the eye inside the region only: changes outside it cannot matter.
-    Aabb region;
-    region.extend(Vec3(ws.min[0] + fan.lo[0] * c, ws.min[1] + fan.lo[1] * c, ws.min[2] + fan.lo[2] * c));
-    region.extend(
-        Vec3(ws.min[0] + (fan.hi[0] + 1) * c, ws.min[1] + (fan.hi[1] + 1) * c, ws.min[2] + (fan.hi[2] + 1) * c));
-    if (!region.overlaps(box)) continue;
     res.clear();
     for (int s : fan.members) {
       SeeResult* r = result_of[static_cast<std::size_t>(s)];
       if (!r) return false;
       res.push_back(r);
     }
-    computeFan(ctx, fan, res.data(), sc);
-    changed.insert(changed.end(), fan.members.begin(), fan.members.end());
+    if (updateFan(ctx, fan, res.data(), sc, c0, c1))
+      changed.insert(changed.end(), fan.members.begin(), fan.members.end());
   }
   return true;
 }

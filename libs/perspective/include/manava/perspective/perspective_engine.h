@@ -143,7 +143,8 @@ class PerspectiveEngine {
   PerspectiveEngine(const PerspectiveEngine&) = delete;
   PerspectiveEngine& operator=(const PerspectiveEngine&) = delete;
 
-  /// Full computation for every agent: states, per-state results, maps, least efforts.
+  /// Full computation for every agent: states, per-state results, maps, least efforts, on the
+  /// scene as it is now (entities moved since the last computation or update are taken in first).
   void computeAll(const ComputeRequest& req = {});
   /// Incremental: recomputes only what `change` touches. Equal to computeAll() afterwards.
   void update(const SceneChange& change);
@@ -187,6 +188,9 @@ class PerspectiveEngine {
   void recomputeSee(std::size_t i, bool naive);
   void refreshSeeObjects(std::size_t i);
   void refreshReachObjects(std::size_t i);
+  /// Brings grid, collision and ray structures up to date with entities moved in the scene.
+  void syncScene();
+  void syncEntity(EntityId e);
   const world::Scene& scene_;
   PerspectiveParams params_;
   EffortHierarchy hierarchy_;
