@@ -12,6 +12,7 @@
 #include "manava/core/params.h"
 #include "manava/core/yaml_input.h"
 #include "manava/situation/detector.h"
+#include "manava/world/kinematics.h"
 
 namespace manava::situation {
 namespace {
@@ -264,27 +265,23 @@ GazeCommand AttentionBehaviour::step(const FactStore& facts, double t) {
   return cmd;
 }
 
-std::map<std::string, double> lookAtJoints(world::Scene& scene, AgentId agent, const Vec3& p_W) {
-  const world::Agent& a0 = scene.agent(agent);
-  const auto& sem = a0.model->semantics;
-  const auto& kin = a0.model->kinematics;
+std::map<std::string, double> lookAtJoints(const world::Scene& scene, AgentId agent, const Vec3& p_W) {
+  const world::Agent& a = scene.agent(agent);
+  const auto& sem = a.model->semantics;
+  const auto& kin = a.model->kinematics;
   std::vector<int> joints;
   for (int j : {sem.neck_pan, sem.neck_tilt})
     if (j >= 0) joints.push_back(j);
-  const Eigen::VectorXd q0 = a0.q;
+  std::vector<Pose> X_WL;
+  // Azimuth and elevation of p_W in the eye frame of configuration q (forward kinematics only:
+  // the scene is not touched).
   auto error = [&](const Eigen::VectorXd& q) {
-    scene.setAgentJoints(agent, q);
-    const Vec3 d = eyePose(scene.agent(agent)).inverse() * p_W;
+    world::forwardKinematics(kin, a.X_WB, q, X_WL);
+    const Vec3 d = (X_WL.at(sem.eye_link) * sem.X_LE).inverse() * p_W;
     return Eigen::Vector2d(std::atan2(d.y(), d.x()), std::atan2(d.z(), d.head<2>().norm()));
   };
-  auto clampQ = [&](Eigen::VectorXd& q) {
-    for (int j : joints) {
-      const auto& jt = kin.joints[j];
-      q[jt.q_index] = std::clamp(q[jt.q_index], jt.lower, jt.upper);
-    }
-  };
-  Eigen::VectorXd q = q0;
-  for (int it = 0; it < 12 && !joints.empty(); ++it) {
+  Eigen::VectorXd q = a.q;
+  for (int it = 0; it < 12 && !joints.empty() && sem.eye_link >= 0; ++it) {
     const Eigen::Vector2d e = error(q);
     if (e.norm() < 1e-6) break;
     Eigen::MatrixXd J(2, static_cast<Eigen::Index>(joints.size()));
@@ -294,11 +291,11 @@ std::map<std::string, double> lookAtJoints(world::Scene& scene, AgentId agent, c
       J.col(static_cast<Eigen::Index>(c)) = (error(qd) - e) / 1e-5;
     }
     const Eigen::VectorXd step = J.completeOrthogonalDecomposition().solve(-e);
-    for (std::size_t c = 0; c < joints.size(); ++c)
-      q[kin.joints[joints[c]].q_index] += step[static_cast<Eigen::Index>(c)];
-    clampQ(q);
+    for (std::size_t c = 0; c < joints.size(); ++c) {
+      const auto& jt = kin.joints[joints[c]];
+      q[jt.q_index] = std::clamp(q[jt.q_index] + step[static_cast<Eigen::Index>(c)], jt.lower, jt.upper);
+    }
   }
-  scene.setAgentJoints(agent, q0);
   std::map<std::string, double> out;
   for (int j : joints) out[kin.joints[j].name] = q[kin.joints[j].q_index];
   return out;

@@ -37,7 +37,7 @@ std::string looksAt(const FactStore& s, const std::string& agent) {
 
 /// Turns the neck of `agent` towards p_W by at most `max_step` rad per joint; joint values in
 /// degrees for the frame.
-void turnHead(world::Scene& scene, AgentId agent, const Vec3& p_W, double max_step, world::WorldFrame& f) {
+void turnHead(const world::Scene& scene, AgentId agent, const Vec3& p_W, double max_step, world::WorldFrame& f) {
   const auto goal = lookAtJoints(scene, agent, p_W);
   const world::Agent& a = scene.agent(agent);
   const auto& kin = a.model->kinematics;

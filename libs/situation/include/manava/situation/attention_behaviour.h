@@ -115,8 +115,8 @@ class AttentionBehaviour {
 
 /// Neck pan and tilt (joint name → radians, within the joint limits) that point the agent's eye
 /// axis at p_W: Newton steps on the eye-frame azimuth and elevation with a numeric Jacobian, so it
-/// works for any model with a neck (people and robots); the scene's joints are left as they were.
-std::map<std::string, double> lookAtJoints(world::Scene& scene, AgentId agent, const Vec3& p_W);
+/// works for any model with a neck (people and robots), by forward kinematics alone.
+std::map<std::string, double> lookAtJoints(const world::Scene& scene, AgentId agent, const Vec3& p_W);
 
 /// The eye frame of an agent (its +x axis is the gaze).
 Pose eyePose(const world::Agent& a);
