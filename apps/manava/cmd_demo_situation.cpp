@@ -1,10 +1,11 @@
-// `manava demo` section "facts": the default scene's facts, and the Sally-Anne stream with its one
-// belief divergence (human2 still believes the tape is on the table).
+// `manava demo` section "facts": the default scene's facts, the Sally-Anne stream with its one
+// belief divergence (human2 still believes the tape is on the table), and S16's fetch attention.
 #include <fmt/format.h>
 
 #include "demo_registry.h"
 #include "manava/core/file_io.h"
 #include "manava/situation/assessor.h"
+#include "manava/situation/attention_run.h"
 #include "manava/situation/report.h"
 #include "manava/situation/scenarios.h"
 #include "manava/world/scene_loader.h"
@@ -50,8 +51,21 @@ DemoSection factsSection(const DemoContext& ctx) {
   for (const auto& d : rep["divergences"])
     t += fmt::format("  divergence: {} believes {} (last seen {:.1f} s); actually {}\n", d["agent"].get<std::string>(),
                      d["believed"].dump(), d["last_seen"].get<double>(), d["actual"].dump());
+  // S16 (Fig 5.19): HRP2 fetches the person's attention to a toy, closed loop on the facts.
+  const situation::AttentionRun fetch =
+      situation::runAttention(situation::s16SceneYaml(), {"fetch", "hrp2", "human1", "toy_dino"});
+  t += "\nS16 fetch attention (data/situation/attention.yaml): hrp2 looks at human1, then at the toy\n";
+  nlohmann::json phases = nlohmann::json::array();
+  for (const auto& [when, phase] : fetch.history) {
+    t += fmt::format("  {:5.1f}  {}\n", when, phase);
+    phases.push_back({{"t", when}, {"phase", phase}});
+  }
+  const std::string outcome = fetch.outcome ? std::string(toString(fetch.outcome->status)) : "running";
+  t += fmt::format("  outcome: {}\n", outcome);
   s.text = t;
-  s.json = {{"scene", facts}, {"sally_anne", {{"divergences", rep["divergences"]}, {"facts", rep["facts"].size()}}}};
+  s.json = {{"scene", facts},
+            {"sally_anne", {{"divergences", rep["divergences"]}, {"facts", rep["facts"].size()}}},
+            {"s16_fetch", {{"phases", phases}, {"outcome", outcome}}}};
   return s;
 }
 
