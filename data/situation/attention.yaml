@@ -4,7 +4,8 @@
 # on time-out: `next` goes on (the outcome becomes approximate), `fail` ends the behaviour
 # (timeout), `stay` keeps looking. Terms: a role (human, robot, target) or fact patterns on the
 # robot's facts, "pred(subject[.part][, target])[=value]" joined by " & ", where ? is what the
-# gaze goes to (an entity in the target slot, a body part in the part slot) and * is anything.
+# gaze goes to (an entity in the target slot, a body part in the part slot) and * is anything;
+# a prefix "human:" reads that agent's beliefs instead of the robot's facts.
 # The windows are ours [INTERP]: the thesis gives none.
 
 # Share attention: "look at, where the human is looking"; a pointing hand tells it too; with

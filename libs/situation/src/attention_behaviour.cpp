@@ -33,7 +33,7 @@ const std::set<std::string>& knownPredicates() {
 /// "isLookingAt(human, ?)", "hasHandMode(human.?)=manipulation", joined by " & ".
 std::vector<FactPattern> parsePatterns(const YamlValue& v, const std::string& text) {
   static const std::regex one(
-      R"(^\s*(\w+)\(\s*([\w?*]+)(?:\.([\w?*]+))?\s*(?:,\s*([\w?*]+)\s*)?\)\s*(?:=\s*(\w+))?\s*$)");
+      R"(^\s*(?:(\w+)\s*:\s*)?(\w+)\(\s*([\w?*]+)(?:\.([\w?*]+))?\s*(?:,\s*([\w?*]+)\s*)?\)\s*(?:=\s*(\w+))?\s*$)");
   std::vector<FactPattern> out;
   std::size_t from = 0;
   while (from <= text.size()) {
@@ -42,7 +42,7 @@ std::vector<FactPattern> parsePatterns(const YamlValue& v, const std::string& te
     std::smatch m;
     if (!std::regex_match(piece, m, one))
       v.fail("a fact pattern like isLookingAt(human, ?) or hasHandMode(human.?)=manipulation", "'" + piece + "'");
-    FactPattern p{m[1], m[2], m[3], m[4], m[5], piece};
+    FactPattern p{m[2], m[3], m[4], m[5], m[6], piece, m[1]};
     if (!knownPredicates().count(p.predicate)) v.fail("a predicate some detector asserts", "'" + p.predicate + "'");
     out.push_back(std::move(p));
     if (amp == std::string::npos) break;
@@ -138,6 +138,13 @@ AttentionBehaviour::AttentionBehaviour(const world::Scene& scene, AttentionReque
     for (const GazeTerm& t : ph.look_at) needs_target = needs_target || t.role == "target";
     for (const FactPattern& p : ph.until) needs_target = needs_target || p.subject == "target" || p.target == "target";
   }
+  for (const AttentionPhase& ph : phases_) {
+    std::vector<FactPattern> all = ph.until;
+    for (const GazeTerm& t : ph.look_at) all.insert(all.end(), t.patterns.begin(), t.patterns.end());
+    for (const FactPattern& p : all)
+      if (!p.owner.empty() && !scene_.findAgent(slot(p.owner)))
+        throw InputError(InputIssue{here, "owner", "an agent whose beliefs " + p.text + " reads", "'" + p.owner + "'"});
+  }
   if (needs_target && !scene_.findEntity(req_.target))
     throw InputError(InputIssue{here, "target", "an entity of the scene (" + req_.behaviour + " needs one)",
                                 "'" + req_.target + "'"});
@@ -155,11 +162,15 @@ std::string AttentionBehaviour::slot(const std::string& s) const {
   return s;
 }
 
+std::string AttentionBehaviour::ownerOf(const FactPattern& p) const {
+  return p.owner.empty() ? std::string(kRobotOwner) : slot(p.owner);
+}
+
 bool AttentionBehaviour::holds(const std::vector<FactPattern>& conj, const FactStore& facts,
                                const std::string& bound_in) const {
   for (const FactPattern& p : conj) {
     bool any = false;
-    for (const Fact* f : facts.group(kRobotOwner, p.predicate, slot(p.subject))) {
+    for (const Fact* f : facts.group(ownerOf(p), p.predicate, slot(p.subject))) {
       std::string bound = bound_in;
       if (slotMatches(slot(p.part), f->key.part, bound) && slotMatches(slot(p.target), f->key.target, bound) &&
           (p.value.empty() || valueText(f->value) == p.value)) {
@@ -193,7 +204,7 @@ bool AttentionBehaviour::resolve(const GazeTerm& term, const FactStore& facts, G
     const FactPattern& first = term.patterns.front();
     const bool part_slot = first.part == "?";
     bool found = false;
-    for (const Fact* f : facts.group(kRobotOwner, first.predicate, slot(first.subject))) {
+    for (const Fact* f : facts.group(ownerOf(first), first.predicate, slot(first.subject))) {
       std::string bound;
       if (!slotMatches(slot(first.part), f->key.part, bound) ||
           !slotMatches(slot(first.target), f->key.target, bound) ||

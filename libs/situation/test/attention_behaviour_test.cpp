@@ -144,6 +144,29 @@ TEST(AttentionBehaviour, FocusLooksAtTheHandOnlyWhileItIsInManipulationMode) {
   EXPECT_LT(testing::rayDistance(re.translation(), re.linear().col(0), hand), 0.03);
 }
 
+/// A rule may read an agent's beliefs: "human:isOn(target, table)" holds only when human1 itself
+/// believes it, not when the robot knows it.
+TEST(AttentionBehaviour, PatternsCanReadAPersonsBeliefs) {
+  const auto file = std::filesystem::temp_directory_path() / "manava_attention_beliefs.yaml";
+  std::ofstream(file) << "inform:\n  - {phase: show, look_at: [target], until: \"human:isOn(target, table)\"}\n";
+  const AttentionRules rules = loadAttentionRules(file);
+  ASSERT_EQ(rules.behaviours.at("inform").front().until.front().owner, "human");
+  const world::Scene s = testing::sceneFromText(s16SceneYaml());
+  AttentionBehaviour b(s, {"inform", "hrp2", "human1", "toy_dino"}, rules);
+  FactStore st;
+  EXPECT_EQ(b.step(st, 0.0).entity, "toy_dino");
+  st.replaceGroup(kRobotOwner, "isOn", "toy_dino", {Assertion{"toy_dino", "isOn", "table", "", true}}, 0.1);
+  b.step(st, 0.1);
+  EXPECT_FALSE(b.outcome().has_value());  // the robot's fact is not the person's belief
+  st.replaceGroup("human1", "isOn", "toy_dino", {Assertion{"toy_dino", "isOn", "table", "", true}}, 0.2);
+  EXPECT_TRUE(b.step(st, 0.2).finished);
+  ASSERT_TRUE(b.outcome().has_value());
+  EXPECT_EQ(b.outcome()->status, Status::kExact);
+  // An owner that is no agent of the scene is refused.
+  std::ofstream(file) << "inform:\n  - {phase: show, look_at: [target], until: \"ghost:isOn(target, table)\"}\n";
+  EXPECT_THROW(AttentionBehaviour(s, {"inform", "hrp2", "human1", "toy_dino"}, loadAttentionRules(file)), InputError);
+}
+
 TEST(AttentionBehaviour, RulesAreReadStrictly) {
   auto msg = [](const std::string& text) {
     const auto dir = std::filesystem::temp_directory_path() / "manava_attention_rules";

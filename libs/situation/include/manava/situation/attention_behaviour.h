@@ -21,12 +21,15 @@
 
 namespace manava::situation {
 
-/// One fact pattern of a rule, parsed from "pred(subject, target)=value" or "pred(subject.part)".
-/// Slots hold a role (human, robot, target), an entity name, "?" (what the rule looks for) or "*"
-/// (anything). Several patterns joined by " & " must all hold with the same "?".
+/// One fact pattern of a rule, parsed from "pred(subject, target)=value" or "pred(subject.part)",
+/// optionally prefixed by whose facts it reads: "human:isOn(target, table)" is the human's belief
+/// (theory of mind), no prefix the robot's own facts. Slots hold a role (human, robot, target), an
+/// entity name, "?" (what the rule looks for) or "*" (anything). Several patterns joined by " & "
+/// must all hold with the same "?".
 struct FactPattern {
   std::string predicate, subject, part, target, value;  ///< empty part/target/value: no constraint
   std::string text;                                     ///< as written, for messages
+  std::string owner;                                    ///< a role or agent; empty: the robot
 };
 
 /// Where a phase looks: a role ("human", "robot", "target") or a conjunction of patterns whose
@@ -98,6 +101,7 @@ class AttentionBehaviour {
   bool holds(const std::vector<FactPattern>& conj, const FactStore& facts, const std::string& bound) const;
   bool resolve(const GazeTerm& term, const FactStore& facts, GazeCommand& cmd) const;
   std::string slot(const std::string& s) const;  ///< role → entity name
+  std::string ownerOf(const FactPattern& p) const;
   Vec3 pointOf(const std::string& entity, const std::string& part) const;
   void enter(std::size_t phase, double t);
   void finish(double t, Outcome o);
