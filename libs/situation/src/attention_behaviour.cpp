@@ -12,6 +12,7 @@
 #include "manava/core/params.h"
 #include "manava/core/yaml_input.h"
 #include "manava/situation/detector.h"
+#include "manava/world/kinematics.h"
 
 namespace manava::situation {
 namespace {
@@ -32,7 +33,7 @@ const std::set<std::string>& knownPredicates() {
 /// "isLookingAt(human, ?)", "hasHandMode(human.?)=manipulation", joined by " & ".
 std::vector<FactPattern> parsePatterns(const YamlValue& v, const std::string& text) {
   static const std::regex one(
-      R"(^\s*(\w+)\(\s*([\w?*]+)(?:\.([\w?*]+))?\s*(?:,\s*([\w?*]+)\s*)?\)\s*(?:=\s*(\w+))?\s*$)");
+      R"(^\s*(?:(\w+)\s*:\s*)?(\w+)\(\s*([\w?*]+)(?:\.([\w?*]+))?\s*(?:,\s*([\w?*]+)\s*)?\)\s*(?:=\s*(\w+))?\s*$)");
   std::vector<FactPattern> out;
   std::size_t from = 0;
   while (from <= text.size()) {
@@ -41,7 +42,7 @@ std::vector<FactPattern> parsePatterns(const YamlValue& v, const std::string& te
     std::smatch m;
     if (!std::regex_match(piece, m, one))
       v.fail("a fact pattern like isLookingAt(human, ?) or hasHandMode(human.?)=manipulation", "'" + piece + "'");
-    FactPattern p{m[1], m[2], m[3], m[4], m[5], piece};
+    FactPattern p{m[2], m[3], m[4], m[5], m[6], piece, m[1]};
     if (!knownPredicates().count(p.predicate)) v.fail("a predicate some detector asserts", "'" + p.predicate + "'");
     out.push_back(std::move(p));
     if (amp == std::string::npos) break;
@@ -137,6 +138,13 @@ AttentionBehaviour::AttentionBehaviour(const world::Scene& scene, AttentionReque
     for (const GazeTerm& t : ph.look_at) needs_target = needs_target || t.role == "target";
     for (const FactPattern& p : ph.until) needs_target = needs_target || p.subject == "target" || p.target == "target";
   }
+  for (const AttentionPhase& ph : phases_) {
+    std::vector<FactPattern> all = ph.until;
+    for (const GazeTerm& t : ph.look_at) all.insert(all.end(), t.patterns.begin(), t.patterns.end());
+    for (const FactPattern& p : all)
+      if (!p.owner.empty() && !scene_.findAgent(slot(p.owner)))
+        throw InputError(InputIssue{here, "owner", "an agent whose beliefs " + p.text + " reads", "'" + p.owner + "'"});
+  }
   if (needs_target && !scene_.findEntity(req_.target))
     throw InputError(InputIssue{here, "target", "an entity of the scene (" + req_.behaviour + " needs one)",
                                 "'" + req_.target + "'"});
@@ -154,11 +162,15 @@ std::string AttentionBehaviour::slot(const std::string& s) const {
   return s;
 }
 
+std::string AttentionBehaviour::ownerOf(const FactPattern& p) const {
+  return p.owner.empty() ? std::string(kRobotOwner) : slot(p.owner);
+}
+
 bool AttentionBehaviour::holds(const std::vector<FactPattern>& conj, const FactStore& facts,
                                const std::string& bound_in) const {
   for (const FactPattern& p : conj) {
     bool any = false;
-    for (const Fact* f : facts.group(kRobotOwner, p.predicate, slot(p.subject))) {
+    for (const Fact* f : facts.group(ownerOf(p), p.predicate, slot(p.subject))) {
       std::string bound = bound_in;
       if (slotMatches(slot(p.part), f->key.part, bound) && slotMatches(slot(p.target), f->key.target, bound) &&
           (p.value.empty() || valueText(f->value) == p.value)) {
@@ -192,7 +204,7 @@ bool AttentionBehaviour::resolve(const GazeTerm& term, const FactStore& facts, G
     const FactPattern& first = term.patterns.front();
     const bool part_slot = first.part == "?";
     bool found = false;
-    for (const Fact* f : facts.group(kRobotOwner, first.predicate, slot(first.subject))) {
+    for (const Fact* f : facts.group(ownerOf(first), first.predicate, slot(first.subject))) {
       std::string bound;
       if (!slotMatches(slot(first.part), f->key.part, bound) ||
           !slotMatches(slot(first.target), f->key.target, bound) ||
@@ -264,27 +276,23 @@ GazeCommand AttentionBehaviour::step(const FactStore& facts, double t) {
   return cmd;
 }
 
-std::map<std::string, double> lookAtJoints(world::Scene& scene, AgentId agent, const Vec3& p_W) {
-  const world::Agent& a0 = scene.agent(agent);
-  const auto& sem = a0.model->semantics;
-  const auto& kin = a0.model->kinematics;
+std::map<std::string, double> lookAtJoints(const world::Scene& scene, AgentId agent, const Vec3& p_W) {
+  const world::Agent& a = scene.agent(agent);
+  const auto& sem = a.model->semantics;
+  const auto& kin = a.model->kinematics;
   std::vector<int> joints;
   for (int j : {sem.neck_pan, sem.neck_tilt})
     if (j >= 0) joints.push_back(j);
-  const Eigen::VectorXd q0 = a0.q;
+  std::vector<Pose> X_WL;
+  // Azimuth and elevation of p_W in the eye frame of configuration q (forward kinematics only:
+  // the scene is not touched).
   auto error = [&](const Eigen::VectorXd& q) {
-    scene.setAgentJoints(agent, q);
-    const Vec3 d = eyePose(scene.agent(agent)).inverse() * p_W;
+    world::forwardKinematics(kin, a.X_WB, q, X_WL);
+    const Vec3 d = (X_WL.at(sem.eye_link) * sem.X_LE).inverse() * p_W;
     return Eigen::Vector2d(std::atan2(d.y(), d.x()), std::atan2(d.z(), d.head<2>().norm()));
   };
-  auto clampQ = [&](Eigen::VectorXd& q) {
-    for (int j : joints) {
-      const auto& jt = kin.joints[j];
-      q[jt.q_index] = std::clamp(q[jt.q_index], jt.lower, jt.upper);
-    }
-  };
-  Eigen::VectorXd q = q0;
-  for (int it = 0; it < 12 && !joints.empty(); ++it) {
+  Eigen::VectorXd q = a.q;
+  for (int it = 0; it < 12 && !joints.empty() && sem.eye_link >= 0; ++it) {
     const Eigen::Vector2d e = error(q);
     if (e.norm() < 1e-6) break;
     Eigen::MatrixXd J(2, static_cast<Eigen::Index>(joints.size()));
@@ -294,11 +302,11 @@ std::map<std::string, double> lookAtJoints(world::Scene& scene, AgentId agent, c
       J.col(static_cast<Eigen::Index>(c)) = (error(qd) - e) / 1e-5;
     }
     const Eigen::VectorXd step = J.completeOrthogonalDecomposition().solve(-e);
-    for (std::size_t c = 0; c < joints.size(); ++c)
-      q[kin.joints[joints[c]].q_index] += step[static_cast<Eigen::Index>(c)];
-    clampQ(q);
+    for (std::size_t c = 0; c < joints.size(); ++c) {
+      const auto& jt = kin.joints[joints[c]];
+      q[jt.q_index] = std::clamp(q[jt.q_index] + step[static_cast<Eigen::Index>(c)], jt.lower, jt.upper);
+    }
   }
-  scene.setAgentJoints(agent, q0);
   std::map<std::string, double> out;
   for (int j : joints) out[kin.joints[j].name] = q[kin.joints[j].q_index];
   return out;
