@@ -193,8 +193,9 @@ const Bitset& TaskEvaluator::constraintMap(const TaskSpec& t, const TaskConstrai
   // cooperative tasks. For competitive ones the object stands on the candidate cell and rises l
   // above it, so the target's map behind a `false` constraint grows downwards by l (a cell is
   // taken when no cell of that column is seen / reached) before it is complemented. The
-  // performer's maps are used as they are.
-  if (!object || c.role != Role::kTarget) return raw;
+  // performer's maps are used as they are, unless grow_performer (cooperative tasks) says otherwise.
+  if (!object) return raw;
+  if (c.role != Role::kTarget && !(params_.grow_performer && t.cooperative && c.value)) return raw;
   const double l = engine_.scene().entityAabb(*object).size().maxCoeff();
   const bool grow = t.cooperative && c.value;
   const bool column = !t.cooperative && !c.value;

@@ -123,6 +123,9 @@ struct TaskParams {
   /// object's column above a support cell must be unseen / unreached; ambiguity 18)
   double shrink_factor = 1.0;
   std::size_t max_candidates = 0;  ///< keep at most this many sorted candidates (0: all)
+  /// Cooperative tasks also grow the performer's `true` maps by grow_factor · l (§5.2.4.1 says "the
+  /// corresponding Mightability Maps"; default: the target's only) [INTERP].
+  bool grow_performer = false;
 };
 
 /// Reads the optional `params:` map of a task file (grow_factor, shrink_factor, max_candidates).
