@@ -6,7 +6,7 @@ set(MANAVA_CLI_FILES_perspective cmd_perspective.cpp cmd_bench_perspective.cpp c
 set(MANAVA_CLI_FILES_situation cmd_facts.cpp cmd_bench_situation.cpp cmd_demo_situation.cpp)
 set(MANAVA_CLI_FILES_navigation cmd_navigate.cpp cmd_bench_navigation.cpp cmd_demo_navigation.cpp)
 set(MANAVA_CLI_FILES_guide cmd_guide.cpp cmd_bench_guide.cpp cmd_demo_guide.cpp)
-set(MANAVA_CLI_FILES_affordance cmd_affordances.cpp cmd_grasps.cpp cmd_bench_affordance.cpp)
+set(MANAVA_CLI_FILES_affordance cmd_affordances.cpp cmd_grasps.cpp cmd_bench_affordance.cpp cmd_demo_affordance.cpp)
 set(MANAVA_CLI_FILES_manipulation cmd_plan.cpp cmd_bench_plan.cpp cmd_demo_plan.cpp)
 set(MANAVA_CLI_FILES_viewer cmd_view.cpp)
 # Every layer with CLI files (the list the loop below walks): add a new layer here.

@@ -1,5 +1,5 @@
 // `manava affordances SCENE --task T --performer ID --target ID [--object ID]
-//  [--max-effort AGENT=LEVEL]... [--criterion balance|min-target|min-performer] [--json]`:
+//  [--max-effort AGENT=LEVEL]... [--criterion balance|min-target|min-performer] [--params FILE] [--json]`:
 // candidate places of an agent–agent task at the least feasible efforts (thesis §5.2.4, §5.3).
 // `manava affordances SCENE --agent ID [--json]`: that agent's agent–object, object–agent and
 // agent–location affordances with their least efforts, and its facts (canTake, canGive…) as the
@@ -9,6 +9,7 @@
 
 #include "command.h"
 #include "manava/affordance/affordance_facts.h"
+#include "manava/affordance/affordance_params.h"
 #include "manava/affordance/agent_affordances.h"
 #include "manava/affordance/report.h"
 #include "manava/core/file_io.h"
@@ -51,7 +52,7 @@ std::optional<EntityId> objectArg(const world::Scene& scene, const std::string& 
 
 int runTask(const world::Scene& scene, const std::string& file, const std::string& task, const std::string& performer,
             const std::string& target, const std::string& object, const std::vector<std::string>& max_effort,
-            const std::string& criterion, bool json) {
+            const std::string& criterion, const affordance::AffordanceLayerParams& lp, bool json) {
   const auto& lib = affordance::defaultTaskLibrary();
   if (!lib.find(task)) {
     std::string names;
@@ -71,9 +72,10 @@ int runTask(const world::Scene& scene, const std::string& file, const std::strin
     caps[i] = engine.agent(AgentId(static_cast<std::uint32_t>(i))).caps;
   for (const auto& m : max_effort) applyCap(scene, engine.hierarchy(), file, m, caps);
   engine.computeAll();
-  affordance::TaskEvaluator ev(engine, lib, affordance::loadTaskParams(dataDir() / "affordance" / "tasks.yaml"));
+  affordance::TaskEvaluator ev(engine, lib, lp.tasks);
   const auto r = ev.leastEffort(q, caps.at(q.performer.value()), caps.at(q.target.value()), *crit);
-  const nlohmann::json j = affordance::taskJson(r, engine);
+  nlohmann::json j = affordance::taskJson(r, engine);
+  j["params"] = params::toJson(lp);
   if (json) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
@@ -122,45 +124,44 @@ void printFacts(const nlohmann::json& facts) {
 }
 
 int runAgent(const world::Scene& scene, const std::string& file, const std::string& agent, const std::string& object,
-             bool json) {
+             const affordance::AffordanceLayerParams& lp, bool json) {
   const AgentId a = agentArg(scene, file, "--agent", agent);
   const auto task_object = objectArg(scene, file, object);
   perspective::PerspectiveEngine engine(scene);
   engine.computeAll();
-  affordance::ObjectDatabase db(affordance::defaultCacheDir(), dataDir(),
-                                affordance::loadGraspParams(dataDir() / "affordance" / "grasps.yaml"));
-  const affordance::AgentAffordances aff = affordance::agentAffordances(
-      engine, db, a, affordance::loadAffordanceParams(dataDir() / "affordance" / "affordances.yaml"));
-  affordance::TaskEvaluator ev(engine, affordance::defaultTaskLibrary(),
-                               affordance::loadTaskParams(dataDir() / "affordance" / "tasks.yaml"));
+  affordance::ObjectDatabase db(affordance::defaultCacheDir(), dataDir(), lp.grasps);
+  const affordance::AgentAffordances aff = affordance::agentAffordances(engine, db, a, lp.agent);
+  affordance::TaskEvaluator ev(engine, affordance::defaultTaskLibrary(), lp.tasks);
   std::vector<affordance::FactGroup> groups = affordance::agentFacts(aff, engine);
   for (auto& g : affordance::taskFacts(ev, engine, a, {task_object})) groups.push_back(std::move(g));
   nlohmann::json j = affordance::agentAffordancesJson(aff, engine);
   j["facts"] = factsJson(groups);
+  j["params"] = params::toJson(lp);
   if (json) {
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
   nlohmann::json shown = j;
   shown.erase("facts");
+  shown.erase("params");
   std::printf("%s\nfacts:\n", shown.dump(1).c_str());
   printFacts(j["facts"]);
   return 0;
 }
 
-int runFacts(const world::Scene& scene, const std::string& file, const std::string& object, bool json) {
+int runFacts(const world::Scene& scene, const std::string& file, const std::string& object,
+             const affordance::AffordanceLayerParams& lp, bool json) {
   const auto task_object = objectArg(scene, file, object);
   perspective::PerspectiveEngine engine(scene);
   engine.computeAll();
-  affordance::ObjectDatabase db(affordance::defaultCacheDir(), dataDir(),
-                                affordance::loadGraspParams(dataDir() / "affordance" / "grasps.yaml"));
-  affordance::TaskEvaluator ev(engine, affordance::defaultTaskLibrary(),
-                               affordance::loadTaskParams(dataDir() / "affordance" / "tasks.yaml"));
-  const auto groups = affordance::affordanceFacts(
-      engine, db, affordance::loadAffordanceParams(dataDir() / "affordance" / "affordances.yaml"), ev, {task_object});
+  affordance::ObjectDatabase db(affordance::defaultCacheDir(), dataDir(), lp.grasps);
+  affordance::TaskEvaluator ev(engine, affordance::defaultTaskLibrary(), lp.tasks);
+  const auto groups = affordance::affordanceFacts(engine, db, lp.agent, ev, {task_object});
   const nlohmann::json facts = factsJson(groups);
   if (json) {
-    std::printf("%s\n", nlohmann::json{{"scene", scene.name}, {"facts", facts}}.dump(2).c_str());
+    std::printf(
+        "%s\n",
+        nlohmann::json{{"scene", scene.name}, {"facts", facts}, {"params", params::toJson(lp)}}.dump(2).c_str());
     return 0;
   }
   std::printf("%s: %zu affordance facts\n", scene.name.c_str(), facts.size());
@@ -179,7 +180,11 @@ Runner setupAffordances(CLI::App& sub) {
   auto criterion = std::make_shared<std::string>("min-target");
   auto json = std::make_shared<bool>(false);
   auto facts = std::make_shared<bool>(false);
+  auto params_file = std::make_shared<std::string>();
   sub.add_option("SCENE", *file, "scene YAML")->required();
+  sub.add_option("--params", *params_file,
+                 "affordance parameters YAML: sections agent, grasps, tasks over data/affordance/*.yaml "
+                 "(docs/affordance.md \"Parameters\")");
   sub.add_option("--task", *task, "give, show, hide, make-accessible, put-away or hide-away");
   sub.add_option("--performer", *performer, "agent performing the task");
   sub.add_option("--target", *target, "agent the task is for");
@@ -198,10 +203,12 @@ Runner setupAffordances(CLI::App& sub) {
                                   modes ? "more than one" : "none"});
     if (!task->empty() && (performer->empty() || target->empty()))
       throw InputError(InputIssue{{*file, 0, 0}, "--performer/--target", "both with --task", "missing"});
+    affordance::AffordanceLayerParams lp = affordance::dataLayerParams(dataDir());
+    if (!params_file->empty()) lp = affordance::loadLayerParams(*params_file, std::move(lp));
     const world::Scene scene = world::loadScene(*file);
-    if (*facts) return runFacts(scene, *file, *object, *json);
-    if (!agent->empty()) return runAgent(scene, *file, *agent, *object, *json);
-    return runTask(scene, *file, *task, *performer, *target, *object, *max_effort, *criterion, *json);
+    if (*facts) return runFacts(scene, *file, *object, lp, *json);
+    if (!agent->empty()) return runAgent(scene, *file, *agent, *object, lp, *json);
+    return runTask(scene, *file, *task, *performer, *target, *object, *max_effort, *criterion, lp, *json);
   };
 }
 

@@ -8,7 +8,7 @@ manava_library(affordance
   PRIVATE_DEPS fmt::fmt fcl embree)
 
 manava_test(affordance_test
-  SOURCES test/object_database_test.cpp
+  SOURCES test/object_database_test.cpp test/params_test.cpp
   DEPS manava::affordance)
 manava_test(affordance_tasks_test
   SOURCES test/tasks_test.cpp test/agent_affordances_test.cpp test/facts_test.cpp

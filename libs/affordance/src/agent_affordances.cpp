@@ -15,17 +15,7 @@ using perspective::Ability;
 using perspective::Effort;
 
 AffordanceParams loadAffordanceParams(const std::filesystem::path& file) {
-  const YamlValue root = loadYamlFile(file);
-  root.allowOnly({"carry_limit_kg", "footprint_human", "footprint_robot", "body_height"});
-  AffordanceParams p;
-  if (auto c = root.find("carry_limit_kg")) {
-    p.carry_limit_kg.clear();
-    for (const auto& k : c->keys()) p.carry_limit_kg[k] = c->at(k).asNonNegative();
-  }
-  if (auto v = root.find("footprint_human")) p.footprint_human = v->asPositive();
-  if (auto v = root.find("footprint_robot")) p.footprint_robot = v->asPositive();
-  if (auto v = root.find("body_height")) p.body_height = v->asPositive();
-  return p;
+  return params::readYamlFile<AffordanceParams>(file);
 }
 
 std::string handNameOf(const world::Agent& agent) {

@@ -151,31 +151,7 @@ std::string sanitize(const std::string& s) {
 
 }  // namespace
 
-GraspParams loadGraspParams(const std::filesystem::path& file) {
-  const YamlValue root = loadYamlFile(file);
-  root.allowOnly({"positions", "directions", "max_grasps", "min_separation", "min_angle_deg", "seed", "curve_segments",
-                  "facet_merge", "min_stability", "max_placements", "yaw_steps"});
-  GraspParams p;
-  auto count = [&](const char* key, int& out, int lo, int hi) {
-    if (auto v = root.find(key)) {
-      out = v->asInt();
-      if (out < lo || out > hi)
-        v->fail("an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", v->describe());
-    }
-  };
-  count("positions", p.positions, 1, 100000);
-  count("directions", p.directions, 1, 360);
-  count("max_grasps", p.max_grasps, 1, 100000);
-  count("curve_segments", p.curve_segments, 8, 256);
-  count("max_placements", p.max_placements, 1, 1000);
-  count("yaw_steps", p.yaw_steps, 1, 360);
-  if (auto v = root.find("seed")) p.seed = static_cast<std::uint64_t>(v->asInt());
-  if (auto v = root.find("min_separation")) p.min_separation = v->asNonNegative();
-  if (auto v = root.find("min_angle_deg")) p.min_angle_deg = v->asNonNegative();
-  if (auto v = root.find("facet_merge")) p.facet_merge = v->asPositive();
-  if (auto v = root.find("min_stability")) p.min_stability = v->asNonNegative();
-  return p;
-}
+GraspParams loadGraspParams(const std::filesystem::path& file) { return params::readYamlFile<GraspParams>(file); }
 
 std::filesystem::path defaultCacheDir() {
   if (const char* env = std::getenv("MANAVA_CACHE_DIR"); env && *env) return env;

@@ -144,16 +144,7 @@ TaskLibrary loadTaskLibrary(const std::filesystem::path& file, const perspective
 TaskParams loadTaskParams(const std::filesystem::path& file) {
   const YamlValue root = loadYamlFile(file);
   TaskParams p;
-  const auto v = root.find("params");
-  if (!v) return p;
-  v->allowOnly({"grow_factor", "shrink_factor", "max_candidates"});
-  if (auto x = v->find("grow_factor")) p.grow_factor = x->asNonNegative();
-  if (auto x = v->find("shrink_factor")) p.shrink_factor = x->asNonNegative();
-  if (auto x = v->find("max_candidates")) {
-    const int n = x->asInt();
-    if (n < 0) x->fail("an integer >= 0 (0: all)", x->describe());
-    p.max_candidates = static_cast<std::size_t>(n);
-  }
+  if (const auto v = root.find("params")) params::readYaml(*v, p);
   return p;
 }
 

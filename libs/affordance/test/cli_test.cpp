@@ -118,6 +118,28 @@ TEST(AffordanceCli, GraspsJson) {
   EXPECT_EQ(nlohmann::json::parse(again.out)["cache"], "hit");
 }
 
+TEST(AffordanceCli, ParamsFileIsReadAndEchoed) {
+  const std::string file = (fs::temp_directory_path() / ("manava-aff-params-" + std::to_string(::getpid()) + ".yaml"));
+  manava::testing::runCommand("printf 'tasks: {max_candidates: 5}\\n' > " + file);
+  const std::string task =
+      "affordances " + kDefault + " --task give --performer pr2 --target human1 --object bottle --json";
+  const CliRun base = run(task, false), capped = run(task + " --params " + file, false);
+  ASSERT_EQ(base.code, 0) << base.out;
+  ASSERT_EQ(capped.code, 0) << capped.out;
+  const auto a = nlohmann::json::parse(base.out), b = nlohmann::json::parse(capped.out);
+  EXPECT_EQ(a["params"]["tasks"]["max_candidates"], 0);
+  EXPECT_EQ(b["params"]["tasks"]["max_candidates"], 5);
+  EXPECT_EQ(b["params"]["tasks"]["grow_factor"], 2.0);  // the data file's value, kept
+  EXPECT_EQ(a["params"]["grasps"]["max_grasps"], 80);
+  EXPECT_GT(a["count"].get<int>(), 5);
+  EXPECT_EQ(b["count"].get<int>(), 5);  // the parameter took effect
+  manava::testing::runCommand("printf 'grasps:\\n  max_grasp: 10\\n' > " + file);
+  const CliRun bad = run(task + " --params " + file);
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("max_grasp"), std::string::npos) << bad.out;
+  fs::remove(file);
+}
+
 TEST(AffordanceCli, BadInputExitsTwoWithAClearMessage) {
   struct Case {
     std::string args, needle;

@@ -15,7 +15,7 @@
 
 namespace manava::affordance {
 
-/// Parameters (data/affordance/affordances.yaml).
+/// Parameters (data/affordance/affordances.yaml, read through the core params facility).
 struct AffordanceParams {
   /// Heaviest object (kg) an agent carries, by model name ("human", "pr2", …) [INTERP].
   std::map<std::string, double> carry_limit_kg = {{"human", 10.0}, {"pr2", 1.8}, {"jido", 1.0}, {"hrp2", 2.0}};
@@ -26,6 +26,16 @@ struct AffordanceParams {
   /// to the holder's actual hand link (take from another agent's hand) [INTERP].
   double hold_match = 0.05;
   double hold_match_angle = deg2rad(45);  ///< rad: see matchingHoldGrasp [INTERP]
+
+  template <class Self, class Visit>
+  static void fields(Self& p, Visit&& v) {
+    v("carry_limit_kg", p.carry_limit_kg, params::nonNegative());
+    v("footprint_human", p.footprint_human, params::positive());
+    v("footprint_robot", p.footprint_robot, params::positive());
+    v("body_height", p.body_height, params::positive());
+    v("hold_match", p.hold_match, params::positive());
+    v("hold_match_angle_deg", p.hold_match_angle, params::degrees(params::between(0, 180)));
+  }
 };
 /// @throws InputError (file, line, key) for bad content.
 AffordanceParams loadAffordanceParams(const std::filesystem::path& file);

@@ -18,6 +18,7 @@
 
 #include "manava/affordance/hand_model.h"
 #include "manava/core/math.h"
+#include "manava/core/params.h"
 #include "manava/world/shape.h"
 
 namespace manava::affordance {
@@ -62,10 +63,25 @@ struct GraspParams {
   double min_stability = 0.001;  ///< m: "strictly inside" = at least this far from every edge
   int max_placements = 11;       ///< best facets kept (get_placements_at_position: 11)
   int yaw_steps = 10;            ///< yaw variations per facet (36°)
+
+  template <class Self, class Visit>
+  static void fields(Self& p, Visit&& v) {
+    v("positions", p.positions, params::between(1, 100000));
+    v("directions", p.directions, params::between(1, 360));
+    v("max_grasps", p.max_grasps, params::between(1, 100000));
+    v("min_separation", p.min_separation, params::nonNegative());
+    v("min_angle_deg", p.min_angle_deg, params::between(0, 180));
+    v("seed", p.seed, params::nonNegative());
+    v("curve_segments", p.curve_segments, params::between(8, 256));
+    v("facet_merge", p.facet_merge, params::positive());
+    v("min_stability", p.min_stability, params::nonNegative());
+    v("max_placements", p.max_placements, params::between(1, 1000));
+    v("yaw_steps", p.yaw_steps, params::between(1, 360));
+  }
 };
 
-/// Reads data/affordance/grasps.yaml (every key optional; unknown keys and bad ranges are
-/// InputErrors with file, line and key).
+/// Reads data/affordance/grasps.yaml through the core params facility (every key optional; unknown
+/// keys and bad ranges are InputErrors with file, line and key).
 GraspParams loadGraspParams(const std::filesystem::path& file);
 
 /// What the database knows about one shape.

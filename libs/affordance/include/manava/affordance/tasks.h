@@ -16,6 +16,7 @@
 
 #include "manava/core/bitset.h"
 #include "manava/core/ids.h"
+#include "manava/core/params.h"
 #include "manava/core/status.h"
 #include "manava/perspective/perspective_engine.h"
 
@@ -126,9 +127,17 @@ struct TaskParams {
   /// Cooperative tasks also grow the performer's `true` maps by grow_factor · l (§5.2.4.1 says "the
   /// corresponding Mightability Maps"; default: the target's only) [INTERP].
   bool grow_performer = false;
+
+  template <class Self, class Visit>
+  static void fields(Self& p, Visit&& v) {
+    v("grow_factor", p.grow_factor, params::nonNegative());
+    v("shrink_factor", p.shrink_factor, params::nonNegative());
+    v("max_candidates", p.max_candidates, params::nonNegative());
+    v("grow_performer", p.grow_performer);
+  }
 };
 
-/// Reads the optional `params:` map of a task file (grow_factor, shrink_factor, max_candidates).
+/// Reads the optional `params:` map of a task file (TaskParams::fields, core params facility).
 TaskParams loadTaskParams(const std::filesystem::path& file);
 
 /// Evaluates tasks on the Mightability Maps of one engine. Grown maps are memoised per (agent,
