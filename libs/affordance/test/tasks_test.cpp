@@ -162,12 +162,17 @@ TEST(Tasks, EveryGiveCandidateIsWithinBothAgentsReach) {
 // marks occluded with a clear line of sight both in the shapes and in the grid, are counted,
 // printed and must stay under 5 % of the checks (a perspective-engine matter, reported). Default scene: PR2 hides the
 // tape (3 cm high) from human1.
-TEST(Tasks, EveryHideCandidateIsOccludedOrOutOfViewByIndependentRays) {
-  Fixture& f = defaultScene();
+struct HideCheck {
+  std::size_t candidates = 0;
+  int centre = 0, tube = 0, out_of_view = 0, unsampled = 0, disagree = 0, checks = 0;
+};
+
+HideCheck checkHide(Fixture& f, const TaskQuery& q) {
+  HideCheck out;
   TaskEvaluator ev(*f.engine);
-  const TaskQuery q{"hide", f.agent("pr2"), f.agent("human1"), f.entity("tape")};
   const TaskResult r = ev.leastEffort(q, EffortCapLevels{}, EffortCapLevels{}, EffortCriterion::kMinTarget);
-  ASSERT_EQ(r.outcome.status, Status::kExact);
+  EXPECT_EQ(r.outcome.status, Status::kExact);
+  out.candidates = r.candidates.size();
   const world::RayCaster rays(f.scene);
   const auto& sem = f.scene.agent(q.target).model->semantics;
   const EntityId self = f.scene.agent(q.target).entity;
@@ -228,11 +233,28 @@ TEST(Tasks, EveryHideCandidateIsOccludedOrOutOfViewByIndependentRays) {
     }
   }
   std::printf(
-      "hide: %zu candidates, %d eye checks: %d occluded on the centre ray, %d more within one cell, %d outside "
+      "hide %s: %zu candidates, %d eye checks: %d occluded on the centre ray, %d more within one cell, %d outside "
       "the field of view, %d unsampled by the engine's ray fan, %d engine-only occlusions\n",
-      r.candidates.size(), checks, centre, tube, out_of_view, unsampled, disagree);
-  EXPECT_GT(centre, 0);
-  EXPECT_LE((unsampled + disagree) * 20, checks);
+      f.scene.name.c_str(), r.candidates.size(), checks, centre, tube, out_of_view, unsampled, disagree);
+  out.centre = centre, out.tube = tube, out.out_of_view = out_of_view, out.unsampled = unsampled;
+  out.disagree = disagree, out.checks = checks;
+  return out;
+}
+
+TEST(Tasks, EveryHideCandidateIsOccludedOrOutOfViewByIndependentRays) {
+  Fixture& f = defaultScene();
+  const HideCheck c = checkHide(f, {"hide", f.agent("pr2"), f.agent("human1"), f.entity("tape")});
+  EXPECT_GT(c.centre, 0);
+  EXPECT_LE((c.unsampled + c.disagree) * 20, c.checks);
+}
+
+// S13's hide places (bare table, the bottle the only object): the same independent ray check,
+// reported for bench/RESULTS.md (the explanation of the count's gap to Fig. 5.9).
+TEST(Tasks, S13HidePlacesByIndependentRays) {
+  Fixture& f = s13();
+  const HideCheck c = checkHide(f, {"hide", f.agent("hrp2"), f.agent("human"), f.entity("bottle")});
+  EXPECT_GT(c.candidates, 0u);
+  EXPECT_EQ(c.centre + c.tube + c.out_of_view + c.unsampled + c.disagree, c.checks);
 }
 
 // S13 (Fig. 5.8/5.9): HRP2 and a human face to face with a bottle; candidates per task at the least
