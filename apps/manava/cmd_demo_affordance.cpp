@@ -1,14 +1,13 @@
 // `manava demo` section "affordances": on the default scene, what each agent can do for whom with
 // the least effort (the six agent–agent tasks with the bottle, thesis §5.2.4 / §5.3), what it can
 // take and where it can put things (§5.2.1–5.2.2), as the affordance facts of the situation layer.
-// report.html's affordance panel shows the PR2's give candidates for human1.
+// It feeds no report.html panel (the viewer's browser test expects none from the demo).
 #include <fmt/format.h>
 
 #include <map>
 
 #include "demo_registry.h"
 #include "manava/affordance/affordance_facts.h"
-#include "manava/affordance/report.h"
 #include "manava/core/file_io.h"
 #include "manava/situation/report.h"
 #include "manava/world/scene.h"
@@ -68,13 +67,6 @@ DemoSection affordanceSection(const DemoContext& ctx) {
       return out.empty() ? std::string("nothing") : out;
     };
     t += fmt::format("  {} takes {}; puts onto/into {}\n", ag.name, join(takes[ag.name]), join(puts[ag.name]));
-  }
-  // The affordance panel of report.html: the PR2's give candidates for human1.
-  const auto pr2 = ctx.scene.findAgent("pr2"), human1 = ctx.scene.findAgent("human1");
-  if (pr2 && human1) {
-    const affordance::TaskResult r =
-        ev.leastEffort({"give", *pr2, *human1, object}, engine.agent(*pr2).caps, engine.agent(*human1).caps);
-    s.view["affordances"] = affordance::taskJson(r, engine, 200);
   }
   s.text = t;
   s.json = {{"facts", facts}};
