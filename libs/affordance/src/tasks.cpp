@@ -144,16 +144,7 @@ TaskLibrary loadTaskLibrary(const std::filesystem::path& file, const perspective
 TaskParams loadTaskParams(const std::filesystem::path& file) {
   const YamlValue root = loadYamlFile(file);
   TaskParams p;
-  const auto v = root.find("params");
-  if (!v) return p;
-  v->allowOnly({"grow_factor", "shrink_factor", "max_candidates"});
-  if (auto x = v->find("grow_factor")) p.grow_factor = x->asNonNegative();
-  if (auto x = v->find("shrink_factor")) p.shrink_factor = x->asNonNegative();
-  if (auto x = v->find("max_candidates")) {
-    const int n = x->asInt();
-    if (n < 0) x->fail("an integer >= 0 (0: all)", x->describe());
-    p.max_candidates = static_cast<std::size_t>(n);
-  }
+  if (const auto v = root.find("params")) params::readYaml(*v, p);
   return p;
 }
 
@@ -193,8 +184,9 @@ const Bitset& TaskEvaluator::constraintMap(const TaskSpec& t, const TaskConstrai
   // cooperative tasks. For competitive ones the object stands on the candidate cell and rises l
   // above it, so the target's map behind a `false` constraint grows downwards by l (a cell is
   // taken when no cell of that column is seen / reached) before it is complemented. The
-  // performer's maps are used as they are.
-  if (!object || c.role != Role::kTarget) return raw;
+  // performer's maps are used as they are, unless grow_performer (cooperative tasks) says otherwise.
+  if (!object) return raw;
+  if (c.role != Role::kTarget && !(params_.grow_performer && t.cooperative && c.value)) return raw;
   const double l = engine_.scene().entityAabb(*object).size().maxCoeff();
   const bool grow = t.cooperative && c.value;
   const bool column = !t.cooperative && !c.value;
