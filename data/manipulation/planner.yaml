@@ -1,12 +1,10 @@
 # Parameters of the manipulation planner (libs/manipulation/src/params.cpp reads them strictly).
-# Lengths in metres, angles in degrees, times in milliseconds.
+# Lengths in metres, angles in degrees, times in milliseconds. Grasps, stable placements, their
+# yaws and the hands come from the affordance layer (data/affordance/grasps.yaml, data/robots).
 search:
   orientation_step: 40       # Euler grid of orientations in space: 9^3 = 729 (original code get_placements_in_3D)
-  placement_yaws: 10         # yaw rotations per stable facet, 36 deg (get_placements_at_position)
-  max_facets: 11             # most stable facets used (the original loop stops after 11)
   place_offset: 0.01         # object lifted 1 cm above the support (get_placements_at_position)
   max_places: 400            # candidate places tried per effort step, best weight first
-  max_grasps: 80             # grasps kept per object and hand (gpReduce_grasp_list_size)
 ik:
   restarts: 8                # random restarts after the seeded attempt (original: up to 3000 tries, time-bounded here)
   iterations: 80             # solver iterations per attempt
@@ -24,18 +22,3 @@ motion:
   joint_speed: 0.6           # rad/s for the time stamps
 visibility:
   samples: 160               # surface points of the object, area-weighted, fixed seed
-hands:
-  human: {opening: 0.11, depth: 0.09, width: 0.10, palm: 0.04, top_grasps: false}   # docs/manipulation.md "Hands"
-robots:
-  pr2:
-    tool_from_grasp: [0, -90, 0]   # gripper tool frame x = approach, y = closing (pr2.urdf)
-    opening: 0.09
-    depth: 0.07
-    width: 0.06                    # palm band along the object (palm box 0.05 m + margin)
-    palm: 0.08
-  jido:
-    tool_from_grasp: [0, 0, 0]     # tool frame z = approach, y = closing (jido.urdf)
-    opening: 0.08
-    depth: 0.06
-    width: 0.08                    # gripper body 0.08 m
-    palm: 0.08

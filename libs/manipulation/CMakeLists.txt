@@ -7,7 +7,7 @@ find_library(MANAVA_OMPL_LIBRARY NAMES ompl REQUIRED)
 file(GLOB MANIPULATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 manava_library(manipulation
   SOURCES ${MANIPULATION_SOURCES}
-  PUBLIC_DEPS manava::perspective manava::world manava::core nlohmann_json::nlohmann_json
+  PUBLIC_DEPS manava::affordance manava::perspective manava::world manava::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt orocos-kdl ${MANAVA_OMPL_LIBRARY} yaml-cpp ${CMAKE_DL_LIBS})
 # liborocos-kdl first in the load order of every binary that links the planner: libompl exports
 # its own (older-Eigen) Eigen::JacobiSVD<MatrixXd>::allocate, and the first library in the order

@@ -79,24 +79,6 @@ TaskSpec readTask(const YamlValue& v, TaskType t, const perspective::EffortHiera
   return s;
 }
 
-HandParams readHand(const YamlValue& v, bool robot) {
-  if (robot)
-    v.allowOnly({"tool_from_grasp", "opening", "depth", "width", "palm"});
-  else
-    v.allowOnly({"opening", "depth", "width", "palm", "top_grasps"});
-  HandParams p;
-  p.opening = v.at("opening").asPositive();
-  p.depth = v.at("depth").asPositive();
-  p.width = v.at("width").asPositive();
-  p.palm = v.at("palm").asPositive();
-  if (auto t = v.find("top_grasps")) p.top_grasps = t->asBool();
-  if (robot) {
-    const Vec3 rpy = v.at("tool_from_grasp").asVec3();
-    p.X_GT = makePose(Vec3::Zero(), Vec3(deg2rad(rpy.x()), deg2rad(rpy.y()), deg2rad(rpy.z())));
-  }
-  return p;
-}
-
 int readCount(const YamlValue& v, int lo, int hi) {
   const int n = v.asInt();
   if (n < lo || n > hi) v.fail("an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", v.describe());
@@ -133,16 +115,13 @@ TaskSet loadTaskSet(const std::filesystem::path& file, const perspective::Effort
 
 PlannerParams loadPlannerParams(const std::filesystem::path& file) {
   const YamlValue root = loadYamlFile(file);
-  root.allowOnly({"search", "ik", "motion", "visibility", "hands", "robots"});
+  root.allowOnly({"search", "ik", "motion", "visibility"});
   PlannerParams p;
   const YamlValue s = root.at("search");
-  s.allowOnly({"orientation_step", "placement_yaws", "max_facets", "place_offset", "max_places", "max_grasps"});
+  s.allowOnly({"orientation_step", "place_offset", "max_places"});
   p.orientation_step = readAngle(s.at("orientation_step"), 5, 180);
-  p.placement_yaws = readCount(s.at("placement_yaws"), 1, 72);
-  p.max_facets = readCount(s.at("max_facets"), 1, 100);
   p.place_offset = s.at("place_offset").asNonNegative();
   p.max_places = readCount(s.at("max_places"), 1, 100000);
-  p.max_grasps = readCount(s.at("max_grasps"), 1, 1000);
   const YamlValue ik = root.at("ik");
   ik.allowOnly({"restarts", "iterations", "tolerance", "budget_ms", "solver"});
   p.ik_restarts = readCount(ik.at("restarts"), 0, 10000);
@@ -165,11 +144,6 @@ PlannerParams loadPlannerParams(const std::filesystem::path& file) {
   const YamlValue vis = root.at("visibility");
   vis.allowOnly({"samples"});
   p.vis_samples = readCount(vis.at("samples"), 8, 100000);
-  const YamlValue hands = root.at("hands");
-  hands.allowOnly({"human"});
-  p.human_hand = readHand(hands.at("human"), false);
-  const YamlValue robots = root.at("robots");
-  for (const std::string& k : robots.keys()) p.robot_hands[k] = readHand(robots.at(k), true);
   return p;
 }
 

@@ -48,7 +48,7 @@ json planJson(const Plan& plan, const PlanRequest& req, const world::Scene& scen
                        {"step", plan.effort_step}};
   j["arm"] = plan.arm_side;
   const Vec3 gp = plan.grasp.X_OG.translation(), gr = rpyFromRotation(plan.grasp.X_OG.linear());
-  j["grasp"] = {{"id", plan.grasp.id},
+  j["grasp"] = {{"id", plan.grasp_id},
                 {"xyz", {gp.x(), gp.y(), gp.z()}},
                 {"rpy", {rad2deg(gr.x()), rad2deg(gr.y()), rad2deg(gr.z())}},
                 {"quality", plan.grasp.quality}};
@@ -91,7 +91,7 @@ std::string planSummary(const Plan& plan, const PlanRequest& req, const world::S
       "{}: ok in {:.0f} ms; human effort see {} / reach {}; {} arm, grasp {}; place ({:.2f}, {:.2f}, {:.2f}){}; "
       "visible {:.2f}",
       head, plan.ms, h.name(Ability::kSee, plan.human_effort.see), h.name(Ability::kReach, plan.human_effort.reach),
-      plan.arm_side, plan.grasp.id, p.x(), p.y(), p.z(),
+      plan.arm_side, plan.grasp_id, p.x(), p.y(), p.z(),
       plan.support.valid() ? " on " + scene.entity(plan.support).name : std::string(), plan.visibility);
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "manava/affordance/agent_affordances.h"
 #include "planner_internal.h"
 
 namespace manava::manipulation {
@@ -66,10 +67,10 @@ PlannerContext::PlannerContext(const perspective::PerspectiveEngine& e, const Pl
       work(e.scene(), r.performer, r.object) {
   robot = &scene.agent(req.performer);
   human = &scene.agent(req.target);
-  hand = params.robot_hands.at(robot->model->name);
   if (req.simultaneous_grasp) task.simultaneous_grasp = *req.simultaneous_grasp;
   const world::Entity& obj = scene.entity(req.object);
-  props = buildObjectProps(obj.shape, hand, params);
+  props =
+      objectProps(obj.shape, affordance::handNameOf(*robot), task.simultaneous_grasp, obj.props.weight_kg, obj.name);
   samples = sampleSurface(obj.shape, params.vis_samples);
   X_WO0 = obj.X_WE;
   object_now = X_WO0;
@@ -176,9 +177,10 @@ Plan planTask(const perspective::PerspectiveEngine& engine, const PlanRequest& r
     return invalid(req, "the performer must be a robot of the scene");
   const world::Agent& robot = scene.agent(req.performer);
   if (robot.model->semantics.arms.empty()) return invalid(req, "robot '" + robot.name + "' has no arms");
-  if (!params.robot_hands.count(robot.model->name))
-    return invalid(req,
-                   "robot model '" + robot.model->name + "' has no gripper entry in data/manipulation/planner.yaml");
+  const std::string hand = affordance::handNameOf(robot);
+  if (hand.empty() || hand == "human")
+    return invalid(req, "robot model '" + robot.model->name +
+                            "' has no gripper model in the affordance layer (gripper_geometry in data/robots)");
   if (!req.target.valid() || req.target.value() >= scene.agents().size() || !scene.agent(req.target).isHuman())
     return invalid(req, "the target must be a human of the scene");
   if (!(req.deadline_ms > 0)) return invalid(req, "the deadline must be > 0 ms");
@@ -215,6 +217,7 @@ Plan planTask(const perspective::PerspectiveEngine& engine, const PlanRequest& r
       if (j.q_index == qi) plan.joint_names.push_back(j.name);
   }
   plan.grasp = ctx.props.robot_grasps[static_cast<std::size_t>(c.grasp)];
+  plan.grasp_id = c.grasp;
   plan.X_WO = c.X_WO;
   plan.support = c.support;
   plan.facet = c.facet;

@@ -11,6 +11,7 @@
 #include "manava/core/random.h"
 #include "manava/manipulation/arm_kinematics.h"
 #include "manava/manipulation/motion.h"
+#include "manava/manipulation/object_props.h"
 #include "manava/manipulation/planner.h"
 #include "work_scene.h"
 
@@ -62,7 +63,6 @@ struct PlannerContext {
   WorkScene work;
   const world::Agent* robot = nullptr;
   const world::Agent* human = nullptr;
-  HandParams hand;
   ObjectProps props;
   SurfaceSamples samples;
   Pose X_WO0 = Pose::Identity();  ///< object's initial pose
@@ -88,8 +88,13 @@ struct PlannerContext {
   /// Full robot configuration with the arm's joints replaced.
   Eigen::VectorXd fullConfig(int arm, const Eigen::VectorXd& qa) const;
   std::vector<Pose> linkPoses(const Eigen::VectorXd& q) const;
-  /// Tool pose for grasp g on the object at X_WO.
-  Pose toolPose(const Grasp& g, const Pose& X_WO) const { return X_WO * g.X_OG * hand.X_GT; }
+  /// Tool (hand link) pose for grasp g on the object at X_WO.
+  Pose toolPose(int g, const Pose& X_WO) const { return X_WO * props.X_OT[static_cast<std::size_t>(g)]; }
+  /// The tool pose backed off by `d` along the grasp's approach (pre-grasp, retreat).
+  Pose backedOff(int g, const Pose& X_WO, double d) const {
+    const Vec3 a = approachAxis(X_WO * props.robot_grasps[static_cast<std::size_t>(g)].X_OG);
+    return Eigen::Translation3d(-d * a) * toolPose(g, X_WO);
+  }
   /// Why arm joints qa are invalid ("" when valid), with the object as `mode` says.
   std::string configInvalid(int arm, const Eigen::VectorXd& qa, const ObjectMode& mode);
   /// The same as a validity function for motion checks.

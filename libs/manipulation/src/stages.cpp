@@ -190,21 +190,22 @@ class Stages {
         opts.push_back({c, alignment(R, in.p)});
       }
     } else {
+      // Stable placements of the affordance layer (facet on the plane z = 0 of a support frame,
+      // centre of mass over its origin) at the cell, turned by each yaw.
       const Aabb sup = ctx_.scene.entityAabb(in.support);
-      const int yaws = ctx_.params.placement_yaws;
-      for (const StablePlacement& sp : ctx_.props.placements) {
-        for (int j = 0; j < yaws; ++j) {
-          const Mat3 Rz = Eigen::AngleAxisd(2.0 * kPi * j / yaws, Vec3::UnitZ()).toRotationMatrix();
-          const Mat3 R = Rz * sp.R_WO;
-          if (filter && t.top_tol && angleBetween(R.col(2), Vec3::UnitZ()) > *t.top_tol) {
+      const auto& yaws = ctx_.props.yaws;
+      const Eigen::Translation3d at(in.p.x(), in.p.y(), in.p.z() + ctx_.params.place_offset);
+      for (std::size_t f = 0; f < ctx_.props.placements.size(); ++f) {
+        const affordance::StablePlacement& sp = ctx_.props.placements[f];
+        for (std::size_t j = 0; j < yaws.size(); ++j) {
+          const Pose X = at * sp.at(yaws[j]);
+          if (filter && t.top_tol && angleBetween(X.linear().col(2), Vec3::UnitZ()) > *t.top_tol) {
             sink.reject("top not upright within " + deg(*t.top_tol));
             continue;
           }
-          const Vec3 com = R * ctx_.props.com_O;
-          const Vec2 base(in.p.x() - com.x(), in.p.y() - com.y());
           bool inside = true;
-          for (const Vec2& v : sp.footprint) {
-            const Vec2 w = base + (Rz.topLeftCorner<2, 2>() * v);
+          for (const Vec3& v : sp.polygon_O) {
+            const Vec3 w = X * v;
             if (w.x() < sup.min.x() || w.x() > sup.max.x() || w.y() < sup.min.y() || w.y() > sup.max.y())
               inside = false;
           }
@@ -213,11 +214,9 @@ class Stages {
             continue;
           }
           Candidate c = in;
-          c.orientation = sp.facet * yaws + j;
-          c.facet = sp.facet;
-          c.X_WO = Pose::Identity();
-          c.X_WO.linear() = R;
-          c.X_WO.translation() = Vec3(base.x(), base.y(), in.p.z() + sp.drop + ctx_.params.place_offset);
+          c.orientation = static_cast<int>(f * yaws.size() + j);
+          c.facet = static_cast<int>(f);
+          c.X_WO = X;
           opts.push_back({c, -sp.stability});
         }
       }
@@ -240,8 +239,10 @@ class Stages {
   void graspSet(const Candidate& in, StageSink<Candidate>& sink) {
     if (ctx_.props.robot_grasps.empty()) {
       const Aabb b = shapeAabb(ctx_.scene.entity(ctx_.req.object).shape, Pose::Identity());
-      sink.reject(fmt::format("no grasp fits the gripper opening ({:.2f} m; object {:.2f} x {:.2f} x {:.2f} m)",
-                              ctx_.hand.opening, b.size().x(), b.size().y(), b.size().z()));
+      double opening = 0;
+      for (const auto& m : ctx_.props.robot_hand.modes) opening = std::max(opening, m.max_opening);
+      sink.reject(fmt::format("no grasp fits the gripper opening ({:.3f} m; object {:.2f} x {:.2f} x {:.2f} m)",
+                              opening, b.size().x(), b.size().y(), b.size().z()));
       return;
     }
     bool any = false;
@@ -294,10 +295,10 @@ class Stages {
           sink.reject("pick failed before (cached)");
           continue;
         }
-        const Grasp& gr = ctx_.props.robot_grasps[static_cast<std::size_t>(g)];
+        const affordance::Grasp& gr = ctx_.props.robot_grasps[static_cast<std::size_t>(g)];
         const Pose X0 = ctx_.X_WO0 * gr.X_OG, X1 = in.X_WO * gr.X_OG;
-        ranked.emplace_back(angleBetween(X0.linear().col(2), X0.translation() - sh) +
-                                angleBetween(X1.linear().col(2), X1.translation() - sh),
+        ranked.emplace_back(angleBetween(approachAxis(X0), X0.translation() - sh) +
+                                angleBetween(approachAxis(X1), X1.translation() - sh),
                             g);
       }
       std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
@@ -316,7 +317,8 @@ class Stages {
     slot.emplace();
     const auto& sem = ctx_.robot->model->semantics.arms[static_cast<std::size_t>(arm)];
     const Pose X_WT0 = ctx_.X_WL0[static_cast<std::size_t>(sem.hand_link)];
-    for (const Grasp& g : ctx_.props.robot_grasps) {
+    for (std::size_t gi = 0; gi < ctx_.props.robot_grasps.size(); ++gi) {
+      const int g = static_cast<int>(gi);
       // Free-flying gripper at the grasp on the object where it lies now (spec §2.5 row 3).
       const Pose X_WT = ctx_.toolPose(g, ctx_.X_WO0);
       std::vector<Pose> X = ctx_.X_WL0;
@@ -328,12 +330,11 @@ class Stages {
         sink.reject("gripper collides with " + hit + " at the current pose");
         continue;
       }
-      if (ctx_.task.simultaneous_grasp &&
-          compatibleHumanGrasps(g, ctx_.hand, ctx_.props.human_grasps, ctx_.params.human_hand).empty()) {
+      if (ctx_.task.simultaneous_grasp && ctx_.props.compatible[gi].empty()) {
         sink.reject("no compatible human grasp remains");
         continue;
       }
-      slot->push_back(g.id);
+      slot->push_back(g);
     }
     return *slot;
   }
@@ -342,7 +343,7 @@ class Stages {
   void wrist(const Candidate& in, StageSink<Candidate>& sink) {
     if (ctx_.task.wrist_tol) {
       const Pose X_WG = in.X_WO * ctx_.props.robot_grasps[static_cast<std::size_t>(in.grasp)].X_OG;
-      if (angleBetween(X_WG.linear().col(2), ctx_.eye - X_WG.translation()) > *ctx_.task.wrist_tol) {
+      if (angleBetween(approachAxis(X_WG), ctx_.eye - X_WG.translation()) > *ctx_.task.wrist_tol) {
         sink.reject(fmt::format("wrist not toward {} within {}", ctx_.human->name, deg(*ctx_.task.wrist_tol)));
         return;
       }
@@ -364,10 +365,9 @@ class Stages {
 
   PickResult computePick(int arm, int gi) {
     PickResult r;
-    const Grasp& g = ctx_.props.robot_grasps[static_cast<std::size_t>(gi)];
     const auto& sem = ctx_.robot->model->semantics.arms[static_cast<std::size_t>(arm)];
     const ArmKinematics& k = ctx_.arms[static_cast<std::size_t>(arm)];
-    const Pose X_WT = ctx_.toolPose(g, ctx_.X_WO0);
+    const Pose X_WT = ctx_.toolPose(gi, ctx_.X_WO0);
     if ((X_WT.translation() - ctx_.X_WL0[static_cast<std::size_t>(sem.shoulder_link)].translation()).norm() >
         ctx_.reach_length[static_cast<std::size_t>(arm)]) {
       r.failure = "grasp beyond the arm's length";
@@ -381,7 +381,7 @@ class Stages {
     auto qg = ctx_.ik(arm, X_WT, q0, mixSeed(1, {au, gu}), ignored, "the grasp", why);
     if (!qg) return fail(r, why);
     r.qa_grasp = *qg;
-    const Pose X_pre = ctx_.X_WO0 * g.X_OG * Eigen::Translation3d(0, 0, -ctx_.params.approach) * ctx_.hand.X_GT;
+    const Pose X_pre = ctx_.backedOff(gi, ctx_.X_WO0, ctx_.params.approach);
     auto qp = ctx_.ik(arm, X_pre, r.qa_grasp, mixSeed(2, {au, gu}), obstacle, "the pre-grasp", why);
     if (!qp) return fail(r, why);
     r.qa_pre = *qp;
@@ -438,12 +438,10 @@ class Stages {
                          static_cast<std::uint64_t>(c.arm), static_cast<std::uint64_t>(c.grasp)});
   }
 
-  const Grasp& graspOf(const Candidate& c) const { return ctx_.props.robot_grasps[static_cast<std::size_t>(c.grasp)]; }
-
   // ---- 6: collision-free place IK with the object attached (blocks 7-A, CFC) ----
   void placeIk(const Candidate& in, StageSink<Candidate>& sink) {
     const auto& sem = ctx_.robot->model->semantics.arms[static_cast<std::size_t>(in.arm)];
-    const Pose X_WT = ctx_.toolPose(graspOf(in), in.X_WO);
+    const Pose X_WT = ctx_.toolPose(in.grasp, in.X_WO);
     if ((X_WT.translation() - ctx_.X_WL0[static_cast<std::size_t>(sem.shoulder_link)].translation()).norm() >
         ctx_.reach_length[static_cast<std::size_t>(in.arm)]) {
       sink.reject("place beyond the arm's length");
@@ -463,7 +461,7 @@ class Stages {
   }
 
   ObjectMode heldMode(const Candidate& c) const {
-    return {ObjectMode::kAttached, ctx_.toolPose(graspOf(c), Pose::Identity()).inverse(), {}};
+    return {ObjectMode::kAttached, ctx_.toolPose(c.grasp, Pose::Identity()).inverse(), {}};
   }
 
   // ---- 8: visibility from the target's eye, robot posed (§7.5.6) ----
@@ -507,7 +505,7 @@ class Stages {
       sink.pass(c);
       return;
     }
-    const Pose X_WT = ctx_.toolPose(graspOf(in), in.X_WO);
+    const Pose X_WT = ctx_.toolPose(in.grasp, in.X_WO);
     std::string why;
     auto qa_above = ctx_.ik(in.arm, Eigen::Translation3d(0, 0, ctx_.params.lift) * X_WT, in.qa_place,
                             candidateKey(in, 7), held, "above the place", why);
@@ -524,7 +522,7 @@ class Stages {
       sink.reject("lowering onto the support collides");
       return;
     }
-    const Pose X_ret = in.X_WO * graspOf(in).X_OG * Eigen::Translation3d(0, 0, -ctx_.params.approach) * ctx_.hand.X_GT;
+    const Pose X_ret = ctx_.backedOff(in.grasp, in.X_WO, ctx_.params.approach);
     const ObjectMode placed{ObjectMode::kObstacle, in.X_WO, {}};
     const ObjectMode released{ObjectMode::kIgnored, Pose::Identity(), {}};
     auto qa_ret = ctx_.ik(in.arm, X_ret, in.qa_place, candidateKey(in, 9), placed, "the retreat", why);

@@ -16,7 +16,6 @@ TEST(PlannerSlow, StagedAndNaiveOrdersAgree) {
   PlannerParams small = defaultPlannerParams();
   small.max_places = 3;
   small.orientation_step = deg2rad(120);
-  small.placement_yaws = 3;
   for (TaskType t : {TaskType::kShow, TaskType::kHideAway}) {
     PlanRequest req = f.request(t, "bottle", "pr2", "human1");
     const Plan a = planTask(*f.engine, req, defaultTaskSet(), small);
@@ -24,7 +23,7 @@ TEST(PlannerSlow, StagedAndNaiveOrdersAgree) {
     const Plan b = planTask(*f.engine, req, defaultTaskSet(), small);
     EXPECT_EQ(a.outcome.ok(), b.outcome.ok()) << taskName(t);
     if (!a.outcome.ok() || !b.outcome.ok()) continue;
-    EXPECT_EQ(a.grasp.id, b.grasp.id) << taskName(t);
+    EXPECT_EQ(a.grasp_id, b.grasp_id) << taskName(t);
     EXPECT_EQ(a.arm, b.arm);
     EXPECT_LT((a.X_WO.matrix() - b.X_WO.matrix()).cwiseAbs().maxCoeff(), 1e-12) << taskName(t);
   }

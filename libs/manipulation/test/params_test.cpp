@@ -8,7 +8,7 @@
 
 #include "manava/core/error.h"
 #include "manava/core/file_io.h"
-#include "manava/manipulation/object_db.h"
+#include "manava/manipulation/object_props.h"
 
 namespace manava::manipulation {
 namespace {
@@ -28,8 +28,6 @@ TEST(Params, BundledFilesLoadWithTheSpecThresholds) {
   EXPECT_NEAR(*ts.at(TaskType::kShow).wrist_tol, deg2rad(75), 1e-12);
   EXPECT_EQ(ts.at(TaskType::kPutAway).human_reach, AbilityRule::kHarder);
   const PlannerParams& p = defaultPlannerParams();
-  EXPECT_TRUE(p.robot_hands.count("pr2"));
-  EXPECT_TRUE(p.robot_hands.count("jido"));
   EXPECT_DOUBLE_EQ(p.lift, 0.15);
 }
 
@@ -53,40 +51,29 @@ TEST(Params, UnknownKeyAndBadRangeNameTheKey) {
   EXPECT_THROW(loadTaskSet(writeTemp("tasks_effort.yaml", effort), perspective::defaultEffortHierarchy()), InputError);
 }
 
-TEST(ObjectDb, StablePlacementsOfABoxAndACylinder) {
-  // A box has six stable faces; the 6 x 16 cm faces are the most stable (3 cm from COM to edge).
-  const auto box = stablePlacements(world::Box{Vec3(0.06, 0.05, 0.16)}, 11);
-  ASSERT_EQ(box.size(), 6u);
-  EXPECT_NEAR(box.front().stability, 0.03, 1e-6);
-  EXPECT_NEAR(std::abs(box.front().normal_O.y()), 1.0, 1e-9);
-  EXPECT_NEAR(box.back().stability, 0.025, 1e-6);
-  // A 16-sided cylinder: two caps and 16 side facets, the caps first (radius 3.5 cm > half a side).
-  const auto cyl = stablePlacements(world::Cylinder{0.035, 0.25}, 40);
-  EXPECT_EQ(cyl.size(), 18u);
-  EXPECT_NEAR(std::abs(cyl.front().normal_O.z()), 1.0, 1e-9);
-}
-
-TEST(ObjectDb, SimultaneousGraspsExcludeTheRobotsBand) {
-  // A centre grasp of the bottle by the PR2 hand leaves no compatible human grasp; a high one does.
-  const PlannerParams& p = defaultPlannerParams();
+TEST(ObjectProps, ComeFromTheAffordanceDatabase) {
+  // The planner keeps no grasp or placement code: its view is the affordance layer's database.
   const world::Shape bottle = world::Cylinder{0.035, 0.25};
-  const auto robot = sampleGrasps(bottle, p.robot_hands.at("pr2"), 80);
-  const auto human = sampleGrasps(bottle, p.human_hand, 80);
-  int centre = -1, high = -1;
-  for (const Grasp& g : robot) {
-    const double z = g.X_OG.translation().z();
-    if (g.X_OG.linear().col(2).z() != 0.0) continue;  // side grasps only
-    if (std::abs(z) < 1e-9 && centre < 0) centre = g.id;
-    if (z > 0.08 && high < 0) high = g.id;
-  }
-  ASSERT_GE(centre, 0);
-  ASSERT_GE(high, 0);
-  EXPECT_TRUE(
-      compatibleHumanGrasps(robot[static_cast<std::size_t>(centre)], p.robot_hands.at("pr2"), human, p.human_hand)
-          .empty());
-  EXPECT_FALSE(
-      compatibleHumanGrasps(robot[static_cast<std::size_t>(high)], p.robot_hands.at("pr2"), human, p.human_hand)
-          .empty());
+  const ObjectProps p = objectProps(bottle, "pr2", true, 0.0, "params-test-bottle");
+  affordance::ObjectDatabase fresh(std::filesystem::temp_directory_path() / "manava-objprops-test", dataDir(),
+                                   affordance::loadGraspParams(dataDir() / "affordance" / "grasps.yaml"));
+  const affordance::ObjectProperties& r = fresh.get(bottle, "pr2");
+  ASSERT_FALSE(p.robot_grasps.empty());
+  ASSERT_EQ(p.robot_grasps.size(), r.grasps.size());
+  EXPECT_TRUE(p.robot_grasps.front().X_OG.isApprox(r.grasps.front().X_OG, 1e-9));
+  EXPECT_EQ(p.placements.size(), r.placements.size());
+  EXPECT_EQ(p.yaws, r.yaws);
+  ASSERT_EQ(p.X_OT.size(), p.robot_grasps.size());
+  ASSERT_EQ(p.compatible.size(), p.robot_grasps.size());
+  // Eq. 7.5 discriminates on the bottle: some robot grasps leave the human a grasp, some do not.
+  std::size_t none = 0;
+  for (const auto& c : p.compatible) none += c.empty() ? 1 : 0;
+  EXPECT_GT(none, 0u);
+  EXPECT_LT(none, p.compatible.size());
+  // The resting facet of the upright bottle is its bottom cap.
+  const int f = restingFacet(p.placements, Mat3::Identity());
+  ASSERT_GE(f, 0);
+  EXPECT_NEAR(p.placements[static_cast<std::size_t>(f)].normal_O.z(), -1.0, 1e-6);
 }
 
 }  // namespace

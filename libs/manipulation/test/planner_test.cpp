@@ -61,7 +61,7 @@ TEST(Planner, GiveOnTheDefaultSceneIsReachableVisibleAndCollisionFree) {
   world::forwardKinematics(r.model->kinematics, r.X_WB, plan.q_grasp, X);
   const Pose X_WT = X[static_cast<std::size_t>(r.model->semantics.arms[static_cast<std::size_t>(plan.arm)].hand_link)];
   const Pose want =
-      f.scene.entity(req.object).X_WE * plan.grasp.X_OG * defaultPlannerParams().robot_hands.at("pr2").X_GT;
+      f.scene.entity(req.object).X_WE * affordance::handLinkPose(objectDatabase().hand("pr2"), plan.grasp);
   EXPECT_LT((X_WT.translation() - want.translation()).norm(), 0.005);
 }
 
@@ -76,17 +76,47 @@ TEST(Planner, GiveLeavesRoomForTheHumansHand) {
   const Plan sc = planTask(*f.engine, req);
   ASSERT_TRUE(free.outcome.ok());
   ASSERT_TRUE(sc.outcome.ok());
-  const double half_h = 0.125, human_band = 0.05;  // the human hand is 10 cm wide (planner.yaml)
-  const double robot_band = 0.5 * defaultPlannerParams().robot_hands.at("pr2").width;
-  // Independent interval check along the bottle's axis: with SC a 10 cm free stretch remains on
-  // the side for a human side grasp; the unconstrained plan grasps closer to the middle.
-  const auto freeStretch = [&](const Plan& p) {
-    const bool side = std::abs(p.grasp.X_OG.linear().col(2).z()) < 1e-9;
-    const double lo =
-        side ? p.grasp.X_OG.translation().z() - robot_band : p.grasp.X_OG.translation().z() - p.grasp.standoff;
-    return std::max(lo + half_h, 0.0);  // room below the robot's hand
+  // Independent check: some human grasp of the database whose hand boxes hold no point of the
+  // robot hand's boxes, sampled every ~5 mm (point-in-box tests, not the planner's 3-D
+  // separating-axis test of Eq. 7.5).
+  struct Box3 {
+    Pose X;  // box frame in the object frame
+    Vec3 size;
   };
-  EXPECT_GE(freeStretch(sc), 2 * human_band - 1e-9);
+  const auto boxes = [](const affordance::HandModel& h, const affordance::Grasp& g) {
+    std::vector<Box3> out;
+    const auto& m = h.modes.at(static_cast<std::size_t>(g.mode));
+    for (const affordance::HandBox& b : affordance::handBoxes(h, m, g.opening, g.depth))
+      out.push_back({g.X_OG * b.X_GB, b.size});
+    return out;
+  };
+  const auto inside = [](const Box3& b, const Vec3& p) {
+    const Vec3 l = b.X.inverse() * p;
+    return (l.cwiseAbs() - 0.5 * b.size).maxCoeff() <= 0.0;
+  };
+  affordance::ObjectDatabase& db = objectDatabase();
+  const affordance::HandModel& human_hand = db.hand("human");
+  const auto& human = db.get(f.scene.entity(req.object).shape, "human", "bottle").grasps;
+  const std::vector<Box3> robot = boxes(db.hand("pr2"), sc.grasp);
+  std::vector<Vec3> robot_points;
+  for (const Box3& b : robot) {
+    const Eigen::Vector3i n = (b.size / 0.005).array().ceil().cast<int>().max(1);
+    for (int i = 0; i <= n.x(); ++i)
+      for (int j = 0; j <= n.y(); ++j)
+        for (int k = 0; k <= n.z(); ++k) {
+          const Vec3 u(double(i) / n.x() - 0.5, double(j) / n.y() - 0.5, double(k) / n.z() - 0.5);
+          robot_points.push_back(b.X * Vec3(u.cwiseProduct(b.size)));
+        }
+  }
+  bool room = false;
+  for (const auto& hg : human) {
+    bool clash = false;
+    for (const Box3& hb : boxes(human_hand, hg))
+      for (const Vec3& p : robot_points) clash |= inside(hb, p);
+    if (!clash) room = true;
+    if (room) break;
+  }
+  EXPECT_TRUE(room) << "no human grasp stays clear of the robot's hand";
   // Eq. 7.5 removed the middle grasps from the set (they were in the unconstrained set).
   std::int64_t removed = 0;
   for (const auto& st : sc.stages)
@@ -138,11 +168,13 @@ TEST(Planner, HideLeavesTheBottleOutOfSightOnASupport) {
 
 TEST(Planner, ImpossibleTasksNameTheStageThatEmptiedTheSearch) {
   Fixture f(defaultScene());
-  // The tape (10 cm across) is wider than the PR2 gripper opens (9 cm).
+  // The tape (10 cm across, 3 cm high) is held across its height only, and every such grasp of
+  // the gripper hits the table it lies on or the box beside it.
   const Plan wide = planTask(*f.engine, f.request(TaskType::kGive, "tape", "pr2", "human1"));
   ASSERT_FALSE(wide.outcome.ok());
   EXPECT_EQ(wide.outcome.failures.front().stage, "grasp_set");
-  EXPECT_NE(wide.outcome.failures.front().message.find("gripper opening"), std::string::npos);
+  EXPECT_NE(wide.outcome.failures.front().message.find("collides with table at the current pose"), std::string::npos)
+      << wide.outcome.failures.front().message;
   // human1 cannot reach the bottle now (beyond the maintained levels): nothing is "harder".
   ASSERT_GE(
       static_cast<int>(

@@ -57,25 +57,11 @@ struct TaskSet {
   const TaskSpec& at(TaskType t) const { return tasks.at(t); }
 };
 
-/// A gripper or hand for grasp sampling and the simultaneous-grasp test. Grasp frame G: z is the
-/// approach direction (into the object), y the closing direction of the fingers.
-struct HandParams {
-  double opening = 0.09;         ///< widest graspable width (m)
-  double depth = 0.07;           ///< finger length along the approach (m)
-  double width = 0.02;           ///< finger / hand extent along G x (m)
-  double palm = 0.08;            ///< palm depth behind the fingers (m)
-  bool top_grasps = true;        ///< grasps from above a cylinder top (a taking human hand wraps the body instead)
-  Pose X_GT = Pose::Identity();  ///< robot tool frame in the grasp frame
-};
-
 struct PlannerParams {
   // search
   double orientation_step = deg2rad(40);
-  int placement_yaws = 10;
-  int max_facets = 11;
   double place_offset = 0.01;
   int max_places = 400;
-  int max_grasps = 80;
   // ik
   int ik_restarts = 12;
   int ik_iterations = 150;
@@ -93,8 +79,6 @@ struct PlannerParams {
   double joint_speed = 0.6;
   // visibility
   int vis_samples = 160;
-  HandParams human_hand{0.11, 0.09, 0.10, 0.04, false, Pose::Identity()};
-  std::map<std::string, HandParams> robot_hands;  ///< by robot model name
 };
 
 /// @throws InputError (file, line, key, expected, got).

@@ -12,7 +12,7 @@
 
 #include "manava/core/ids.h"
 #include "manava/core/status.h"
-#include "manava/manipulation/object_db.h"
+#include "manava/manipulation/object_props.h"
 #include "manava/manipulation/params.h"
 #include "manava/manipulation/pipeline.h"
 #include "manava/perspective/perspective_engine.h"
@@ -51,12 +51,13 @@ struct Plan {
   std::string arm_side;
   std::vector<std::string> joint_names;  ///< the arm's joints
   std::vector<int> joint_q_index;        ///< their configuration indices
-  Grasp grasp;
-  Pose X_WO = Pose::Identity();      ///< object pose at the place
-  EntityId support;                  ///< for put-down tasks
-  int facet = -1;                    ///< resting facet at the place (put-down tasks)
-  int initial_facet = -1;            ///< resting facet before the task
-  Eigen::VectorXd q_grasp, q_place;  ///< full robot configurations
+  affordance::Grasp grasp;               ///< the robot grasp (affordance layer), object frame
+  int grasp_id = -1;                     ///< its index in the object database's grasp list
+  Pose X_WO = Pose::Identity();          ///< object pose at the place
+  EntityId support;                      ///< for put-down tasks
+  int facet = -1;                        ///< resting facet at the place (put-down tasks)
+  int initial_facet = -1;                ///< resting facet before the task
+  Eigen::VectorXd q_grasp, q_place;      ///< full robot configurations
   std::vector<TrajectorySegment> trajectories;
   double visibility = -1.0;  ///< visible fraction from the target's eye at the final state
   std::vector<StageStats> stages;
