@@ -1,5 +1,5 @@
 // `manava plan SCENE --task T --object ID --performer ROBOT --target HUMAN [--max-human-effort L]
-// [--deadline-ms N] [--seed N] [--json] [--out PLAN.json]`: the human-aware manipulation planner
+// [--deadline-ms N] [--seed N] [--params FILE] [--json] [--out PLAN.json]`: the human-aware manipulation planner
 // (thesis ch. 7). Keys: docs/manipulation.md.
 #include <cstdio>
 
@@ -27,6 +27,7 @@ Runner setupPlan(CLI::App& sub) {
   auto seed = std::make_shared<std::uint64_t>(1);
   auto json = std::make_shared<bool>(false);
   auto out = std::make_shared<std::string>();
+  auto params_file = std::make_shared<std::string>();
   sub.add_option("SCENE", *file, "scene YAML")->required();
   sub.add_option("--task", *task, "show | give | make-accessible | hide | put-away | hide-away")->required();
   sub.add_option("--object", *object, "object id")->required();
@@ -37,11 +38,17 @@ Runner setupPlan(CLI::App& sub) {
   sub.add_option("--seed", *seed, "seed (same seed, same plan)")->capture_default_str();
   sub.add_flag("--json", *json, "JSON output (keys in docs/manipulation.md)");
   sub.add_option("--out", *out, "write the plan JSON for the viewer (atomically)");
+  sub.add_option("--params", *params_file,
+                 "planner parameters overriding data/manipulation/planner.yaml (same keys; echoed as \"params\")");
   return [=]() {
     using namespace manipulation;
     const auto t = taskFromName(*task);
     if (!t) throw badOption(*file, "--task", "show, give, make-accessible, hide, put-away or hide-away", *task);
     if (!(*deadline > 0)) throw badOption(*file, "--deadline-ms", "a number > 0", std::to_string(*deadline));
+    // Bad parameters fail before the scene and maps are built (file, line, key, expected, got).
+    const PlannerParams params = params_file->empty()
+                                     ? defaultPlannerParams()
+                                     : manava::params::readYamlFile(*params_file, defaultPlannerParams());
     const world::Scene scene = world::loadScene(*file);
     PlanRequest req;
     req.task = *t;
@@ -70,10 +77,11 @@ Runner setupPlan(CLI::App& sub) {
       req.max_human_effort = e;
     }
     engine.computeAll();
-    const Plan plan = planTask(engine, req);
+    const Plan plan = planTask(engine, req, defaultTaskSet(), params);
     if (plan.outcome.status == Status::kInvalidInput)
       throw badOption(*file, "request", "a plannable request", plan.outcome.summary());
-    const nlohmann::json j = planJson(plan, req, scene, engine.hierarchy());
+    nlohmann::json j = planJson(plan, req, scene, engine.hierarchy());
+    j["params"] = manava::params::toJson(params);
     if (!out->empty()) {
       nlohmann::json v = j;
       v["scene"] = *file;

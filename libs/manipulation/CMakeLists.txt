@@ -24,5 +24,5 @@ if(TARGET manipulation_cli_test)
   add_dependencies(manipulation_cli_test manava)
 endif()
 manava_test(manipulation_slow_test
-  SOURCES test/agreement_slow_test.cpp
-  DEPS manava::manipulation LABELS slow)
+  SOURCES test/agreement_slow_test.cpp test/brute_force_test.cpp
+  DEPS manava::manipulation manava::affordance LABELS slow)

@@ -35,6 +35,9 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& opt) {
   int ok = 0, total = 0, agree = 0, paired = 0;
   std::map<std::string, std::pair<std::int64_t, std::int64_t>> stage_io;
   std::map<std::string, double> stage_ms;
+  std::map<std::string, int> failed_at;                 // "robot task: stage" -> plans
+  std::map<std::string, std::pair<int, int>> by_robot;  // robot -> (ok, plans)
+  std::string solver;
   for (const Case& c : cases) {
     const world::Scene scene = world::loadScene(dataDir() / c.scene);
     perspective::PerspectiveEngine engine(scene);
@@ -51,6 +54,11 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& opt) {
         const Plan p = planTask(engine, req);
         ++total;
         ok += p.outcome.ok();
+        solver = p.ik_solver;
+        by_robot[c.robot].first += p.outcome.ok();
+        ++by_robot[c.robot].second;
+        if (!p.outcome.ok() && !p.outcome.failures.empty())
+          ++failed_at[c.robot + " " + taskName(t) + ": " + p.outcome.failures.front().stage];
         staged_ms.push_back(p.ms);
         for (const StageStats& st : p.stages) {
           stage_io[st.name].first += st.in;
@@ -84,7 +92,13 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& opt) {
   double sum_s = 0, sum_r = 0;
   for (double v : paired_staged) sum_s += v;
   for (double v : paired_ref) sum_r += v;
+  nlohmann::json robots = nlohmann::json::object();
+  for (const auto& [r, n] : by_robot)
+    robots[r] = {{"ok", n.first}, {"plans", n.second}, {"success_rate", n.second ? double(n.first) / n.second : 0.0}};
   return {{"runs", runs},
+          {"ik_solver", solver},
+          {"robots", robots},
+          {"failed_at", failed_at},
           {"plans", total},
           {"success_rate", total ? static_cast<double>(ok) / total : 0.0},
           {"median_ms", percentile(staged_ms, 0.5)},

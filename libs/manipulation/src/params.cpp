@@ -79,12 +79,6 @@ TaskSpec readTask(const YamlValue& v, TaskType t, const perspective::EffortHiera
   return s;
 }
 
-int readCount(const YamlValue& v, int lo, int hi) {
-  const int n = v.asInt();
-  if (n < lo || n > hi) v.fail("an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", v.describe());
-  return n;
-}
-
 }  // namespace
 
 TaskSet loadTaskSet(const std::filesystem::path& file, const perspective::EffortHierarchy& h) {
@@ -113,39 +107,7 @@ TaskSet loadTaskSet(const std::filesystem::path& file, const perspective::Effort
   return ts;
 }
 
-PlannerParams loadPlannerParams(const std::filesystem::path& file) {
-  const YamlValue root = loadYamlFile(file);
-  root.allowOnly({"search", "ik", "motion", "visibility"});
-  PlannerParams p;
-  const YamlValue s = root.at("search");
-  s.allowOnly({"orientation_step", "place_offset", "max_places"});
-  p.orientation_step = readAngle(s.at("orientation_step"), 5, 180);
-  p.place_offset = s.at("place_offset").asNonNegative();
-  p.max_places = readCount(s.at("max_places"), 1, 100000);
-  const YamlValue ik = root.at("ik");
-  ik.allowOnly({"restarts", "iterations", "tolerance", "budget_ms", "solver"});
-  p.ik_restarts = readCount(ik.at("restarts"), 0, 10000);
-  p.ik_iterations = readCount(ik.at("iterations"), 1, 100000);
-  p.ik_tolerance = ik.at("tolerance").asPositive();
-  p.ik_budget_ms = ik.at("budget_ms").asPositive();
-  if (auto v = ik.find("solver"))
-    p.ik_solver = v->asEnum({"lma", "nr-jl"}) == "lma" ? IkSolverKind::kLma : IkSolverKind::kNrJl;
-  const YamlValue m = root.at("motion");
-  m.allowOnly(
-      {"approach", "lift", "planner_iterations", "planner_ms", "range", "check_step", "output_step", "joint_speed"});
-  p.approach = m.at("approach").asNonNegative();
-  p.lift = m.at("lift").asNonNegative();
-  p.planner_iterations = readCount(m.at("planner_iterations"), 1, 10000000);
-  p.planner_ms = m.at("planner_ms").asPositive();
-  p.range = m.at("range").asPositive();
-  p.check_step = m.at("check_step").asPositive();
-  p.output_step = m.at("output_step").asPositive();
-  p.joint_speed = m.at("joint_speed").asPositive();
-  const YamlValue vis = root.at("visibility");
-  vis.allowOnly({"samples"});
-  p.vis_samples = readCount(vis.at("samples"), 8, 100000);
-  return p;
-}
+PlannerParams loadPlannerParams(const std::filesystem::path& file) { return params::readYamlFile<PlannerParams>(file); }
 
 const TaskSet& defaultTaskSet() {
   static const TaskSet ts =

@@ -71,7 +71,7 @@ PlannerContext::PlannerContext(const perspective::PerspectiveEngine& e, const Pl
   const world::Entity& obj = scene.entity(req.object);
   props =
       objectProps(obj.shape, affordance::handNameOf(*robot), task.simultaneous_grasp, obj.props.weight_kg, obj.name);
-  samples = sampleSurface(obj.shape, params.vis_samples);
+  samples = sampleSurface(obj.shape, params.visibility.samples);
   X_WO0 = obj.X_WE;
   object_now = X_WO0;
   initial_support = supportUnder(scene, req.object);
@@ -140,8 +140,7 @@ std::optional<Eigen::VectorXd> PlannerContext::ik(int arm, const Pose& X_WT, con
                                                   std::uint64_t key, const ObjectMode& mode, const std::string& what,
                                                   std::string& why) {
   Rng rng(mixSeed(req.seed, {key}));
-  const IkParams ip{params.ik_restarts, params.ik_iterations, params.ik_tolerance, params.ik_budget_ms,
-                    params.ik_solver};
+  const IkParams& ip = params.ik;
   std::string last;
   auto accept = [&](const Eigen::VectorXd& qa) {
     last = configInvalid(arm, qa, mode);
@@ -157,10 +156,10 @@ TrajectorySegment PlannerContext::segment(const std::string& name, bool holding,
   TrajectorySegment s;
   s.name = name;
   s.holding = holding;
-  s.q = densify(path, params.output_step);
+  s.q = densify(path, params.motion.output_step);
   double t = 0;
   for (std::size_t i = 0; i < s.q.size(); ++i) {
-    if (i > 0) t += (s.q[i] - s.q[i - 1]).cwiseAbs().maxCoeff() / params.joint_speed;
+    if (i > 0) t += (s.q[i] - s.q[i - 1]).cwiseAbs().maxCoeff() / params.motion.joint_speed;
     s.t.push_back(t);
   }
   return s;
@@ -194,7 +193,7 @@ Plan planTask(const perspective::PerspectiveEngine& engine, const PlanRequest& r
   plan.task = req.task;
   plan.outcome = r.outcome;
   plan.stages = r.stages;
-  plan.ik_solver = ikSolverName(effectiveSolver(params.ik_solver));
+  plan.ik_solver = ikSolverName(effectiveSolver(params.ik.solver));
   plan.initial_facet = restingFacet(ctx.props.placements, ctx.X_WO0.linear());
   if (!r.solution) {
     if (r.deepest) {

@@ -155,9 +155,9 @@ class Stages {
     sink.reject("tested at a lower effort step", retested);
     sink.reject("support is the object itself or an agent", bad_support);
     std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.w > b.w; });
-    if (cells.size() > static_cast<std::size_t>(ctx_.params.max_places)) {
-      sink.reject("beyond the place budget", static_cast<std::int64_t>(cells.size()) - ctx_.params.max_places);
-      cells.resize(static_cast<std::size_t>(ctx_.params.max_places));
+    if (cells.size() > static_cast<std::size_t>(ctx_.params.search.max_places)) {
+      sink.reject("beyond the place budget", static_cast<std::int64_t>(cells.size()) - ctx_.params.search.max_places);
+      cells.resize(static_cast<std::size_t>(ctx_.params.search.max_places));
     }
     for (const Cell& c : cells) {
       ctx_.tested_cells.insert(c.idx);
@@ -194,7 +194,7 @@ class Stages {
       // centre of mass over its origin) at the cell, turned by each yaw.
       const Aabb sup = ctx_.scene.entityAabb(in.support);
       const auto& yaws = ctx_.props.yaws;
-      const Eigen::Translation3d at(in.p.x(), in.p.y(), in.p.z() + ctx_.params.place_offset);
+      const Eigen::Translation3d at(in.p.x(), in.p.y(), in.p.z() + ctx_.params.search.place_offset);
       for (std::size_t f = 0; f < ctx_.props.placements.size(); ++f) {
         const affordance::StablePlacement& sp = ctx_.props.placements[f];
         for (std::size_t j = 0; j < yaws.size(); ++j) {
@@ -381,20 +381,20 @@ class Stages {
     auto qg = ctx_.ik(arm, X_WT, q0, mixSeed(1, {au, gu}), ignored, "the grasp", why);
     if (!qg) return fail(r, why);
     r.qa_grasp = *qg;
-    const Pose X_pre = ctx_.backedOff(gi, ctx_.X_WO0, ctx_.params.approach);
+    const Pose X_pre = ctx_.backedOff(gi, ctx_.X_WO0, ctx_.params.motion.approach);
     auto qp = ctx_.ik(arm, X_pre, r.qa_grasp, mixSeed(2, {au, gu}), obstacle, "the pre-grasp", why);
     if (!qp) return fail(r, why);
     r.qa_pre = *qp;
     const ObjectMode held{ObjectMode::kAttached, X_WT.inverse() * ctx_.X_WO0, {}};
-    const Pose X_lift = Eigen::Translation3d(0, 0, ctx_.params.lift) * X_WT;
+    const Pose X_lift = Eigen::Translation3d(0, 0, ctx_.params.motion.lift) * X_WT;
     auto ql = ctx_.ik(arm, X_lift, r.qa_grasp, mixSeed(3, {au, gu}), held, "the lift", why);
     if (!ql) return fail(r, why);
     r.qa_lift = *ql;
-    if (!segmentValid(r.qa_pre, r.qa_grasp, ctx_.validity(arm, ignored), ctx_.params.check_step))
+    if (!segmentValid(r.qa_pre, r.qa_grasp, ctx_.validity(arm, ignored), ctx_.params.motion.check_step))
       return fail(r, "approach to the grasp collides");
     ObjectMode lifting = held;
     if (ctx_.initial_support.valid()) lifting.ignore.push_back(ctx_.initial_support);
-    if (!segmentValid(r.qa_grasp, r.qa_lift, ctx_.validity(arm, lifting), ctx_.params.check_step))
+    if (!segmentValid(r.qa_grasp, r.qa_lift, ctx_.validity(arm, lifting), ctx_.params.motion.check_step))
       return fail(r, "lift collides");
     if (auto why = ctx_.configInvalid(arm, q0, obstacle); !why.empty()) return fail(r, "start configuration: " + why);
     MotionRequest mr = motion(arm, q0, r.qa_pre, obstacle, mixSeed(4, {au, gu}));
@@ -424,10 +424,10 @@ class Stages {
       mr.upper[i] = k.upper(i);
     }
     mr.valid = ctx_.validity(arm, mode);
-    mr.check_step = ctx_.params.check_step;
-    mr.range = ctx_.params.range;
-    mr.budget_ms = ctx_.params.planner_ms;
-    mr.max_iterations = ctx_.params.planner_iterations;
+    mr.check_step = ctx_.params.motion.check_step;
+    mr.range = ctx_.params.motion.range;
+    mr.budget_ms = ctx_.params.motion.planner_ms;
+    mr.max_iterations = ctx_.params.motion.planner_iterations;
     mr.seed = mixSeed(ctx_.req.seed, {seed});
     mr.deadline = ctx_.deadline;
     return mr;
@@ -507,7 +507,7 @@ class Stages {
     }
     const Pose X_WT = ctx_.toolPose(in.grasp, in.X_WO);
     std::string why;
-    auto qa_above = ctx_.ik(in.arm, Eigen::Translation3d(0, 0, ctx_.params.lift) * X_WT, in.qa_place,
+    auto qa_above = ctx_.ik(in.arm, Eigen::Translation3d(0, 0, ctx_.params.motion.lift) * X_WT, in.qa_place,
                             candidateKey(in, 7), held, "above the place", why);
     if (!qa_above) {
       sink.reject("no free configuration above the place");
@@ -518,15 +518,16 @@ class Stages {
       sink.reject("no carry path");
       return;
     }
-    if (!segmentValid(*qa_above, in.qa_place, ctx_.validity(in.arm, held), ctx_.params.check_step)) {
+    if (!segmentValid(*qa_above, in.qa_place, ctx_.validity(in.arm, held), ctx_.params.motion.check_step)) {
       sink.reject("lowering onto the support collides");
       return;
     }
-    const Pose X_ret = ctx_.backedOff(in.grasp, in.X_WO, ctx_.params.approach);
+    const Pose X_ret = ctx_.backedOff(in.grasp, in.X_WO, ctx_.params.motion.approach);
     const ObjectMode placed{ObjectMode::kObstacle, in.X_WO, {}};
     const ObjectMode released{ObjectMode::kIgnored, Pose::Identity(), {}};
     auto qa_ret = ctx_.ik(in.arm, X_ret, in.qa_place, candidateKey(in, 9), placed, "the retreat", why);
-    if (!qa_ret || !segmentValid(in.qa_place, *qa_ret, ctx_.validity(in.arm, released), ctx_.params.check_step)) {
+    if (!qa_ret ||
+        !segmentValid(in.qa_place, *qa_ret, ctx_.validity(in.arm, released), ctx_.params.motion.check_step)) {
       sink.reject("no retreat from the placed object");
       return;
     }
@@ -567,7 +568,7 @@ class Stages {
 
   const std::vector<Mat3>& spaceRotations() {
     if (!rotations_.empty()) return rotations_;
-    const int n = std::max(1, static_cast<int>(std::lround(2 * kPi / ctx_.params.orientation_step)));
+    const int n = std::max(1, static_cast<int>(std::lround(2 * kPi / ctx_.params.search.orientation_step)));
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k) {

@@ -14,14 +14,16 @@ TEST(PlannerSlow, StagedAndNaiveOrdersAgree) {
   // reference quick.
   Fixture f(defaultScene());
   PlannerParams small = defaultPlannerParams();
-  small.max_places = 3;
-  small.orientation_step = deg2rad(120);
+  small.search.max_places = 3;
+  small.search.orientation_step = deg2rad(120);
   for (TaskType t : {TaskType::kShow, TaskType::kHideAway}) {
     PlanRequest req = f.request(t, "bottle", "pr2", "human1");
+    req.deadline_ms = 300000;  // the reference order is slow by design; a shared machine must not cut it
     const Plan a = planTask(*f.engine, req, defaultTaskSet(), small);
     req.naive_order = true;
     const Plan b = planTask(*f.engine, req, defaultTaskSet(), small);
-    EXPECT_EQ(a.outcome.ok(), b.outcome.ok()) << taskName(t);
+    EXPECT_EQ(a.outcome.ok(), b.outcome.ok())
+        << taskName(t) << ": " << a.outcome.summary() << " | " << b.outcome.summary();
     if (!a.outcome.ok() || !b.outcome.ok()) continue;
     EXPECT_EQ(a.grasp_id, b.grasp_id) << taskName(t);
     EXPECT_EQ(a.arm, b.arm);

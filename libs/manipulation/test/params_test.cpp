@@ -28,7 +28,9 @@ TEST(Params, BundledFilesLoadWithTheSpecThresholds) {
   EXPECT_NEAR(*ts.at(TaskType::kShow).wrist_tol, deg2rad(75), 1e-12);
   EXPECT_EQ(ts.at(TaskType::kPutAway).human_reach, AbilityRule::kHarder);
   const PlannerParams& p = defaultPlannerParams();
-  EXPECT_DOUBLE_EQ(p.lift, 0.15);
+  EXPECT_DOUBLE_EQ(p.motion.lift, 0.15);
+  EXPECT_NEAR(p.search.orientation_step, deg2rad(40), 1e-12);
+  EXPECT_EQ(p.ik.solver, IkSolverKind::kLma);
 }
 
 TEST(Params, UnknownKeyAndBadRangeNameTheKey) {
@@ -49,6 +51,36 @@ TEST(Params, UnknownKeyAndBadRangeNameTheKey) {
   std::string effort = text;
   effort.replace(effort.find("hidden_at: Head"), 15, "hidden_at: Neck");
   EXPECT_THROW(loadTaskSet(writeTemp("tasks_effort.yaml", effort), perspective::defaultEffortHierarchy()), InputError);
+}
+
+TEST(Params, PlannerParamsThroughTheCoreFacility) {
+  // Unknown key and out-of-range value name the file, line and key.
+  const auto bad = writeTemp("planner_bad.yaml", "search:\n  max_places: 0\nik:\n  solvr: lma\n");
+  try {
+    loadPlannerParams(bad);
+    FAIL() << "accepted an unknown key";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.formatAll().find("solvr"), std::string::npos) << e.formatAll();
+  }
+  const auto range = writeTemp("planner_range.yaml", "search:\n  max_places: 0\n");
+  try {
+    loadPlannerParams(range);
+    FAIL() << "accepted max_places 0";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.formatAll().find("planner_range.yaml:2"), std::string::npos) << e.formatAll();
+    EXPECT_NE(e.formatAll().find("max_places"), std::string::npos) << e.formatAll();
+  }
+  // A partial file overrides only its keys; the JSON echo read back as YAML is the same.
+  const PlannerParams p = loadPlannerParams(writeTemp("planner_part.yaml", "ik: {solver: nr-jl, restarts: 3}\n"));
+  EXPECT_EQ(p.ik.solver, IkSolverKind::kNrJl);
+  EXPECT_EQ(p.ik.restarts, 3);
+  EXPECT_EQ(p.motion.lift, PlannerParams{}.motion.lift);
+  const nlohmann::json echo = params::toJson(p);
+  EXPECT_EQ(echo["ik"]["solver"], "nr-jl");
+  EXPECT_NEAR(echo["search"]["orientation_step"].get<double>(), 40.0, 1e-9);
+  const PlannerParams back = loadPlannerParams(writeTemp("planner_echo.yaml", echo.dump()));
+  EXPECT_EQ(params::toJson(back), echo);
+  EXPECT_TRUE(params::validate(back).empty());
 }
 
 TEST(ObjectProps, ComeFromTheAffordanceDatabase) {

@@ -91,4 +91,27 @@ TEST(PlanCli, LmaIkRunsInsideTheFullBinary) {
   }
 }
 
+TEST(PlanCli, ParamsFileOverridesAndIsEchoed) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto good = dir / ("manava-plan-params-" + std::to_string(::getpid()) + ".yaml");
+  manava::writeFileAtomic(good, "ik: {solver: nr-jl}\nsearch: {max_places: 50}\n");
+  const CliRun r =
+      run(kScene + " --task make-accessible --object bottle --performer pr2 --target human1 --json --params " +
+          good.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["ik_solver"], "kdl-nr-jl");
+  EXPECT_EQ(j["params"]["ik"]["solver"], "nr-jl");
+  EXPECT_EQ(j["params"]["search"]["max_places"], 50);
+  EXPECT_EQ(j["params"]["motion"]["lift"], 0.15);  // untouched keys keep planner.yaml's values
+  const auto bad = dir / ("manava-plan-badparams-" + std::to_string(::getpid()) + ".yaml");
+  manava::writeFileAtomic(bad, "motion:\n  lift: -1\n");
+  const CliRun b = run(kGive + " --params " + bad.string());
+  EXPECT_EQ(b.code, 2) << b.out;
+  EXPECT_NE(b.out.find("lift"), std::string::npos) << b.out;
+  EXPECT_NE(b.out.find(":2"), std::string::npos) << b.out;
+  std::filesystem::remove(good);
+  std::filesystem::remove(bad);
+}
+
 }  // namespace

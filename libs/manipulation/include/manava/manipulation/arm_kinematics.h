@@ -14,6 +14,7 @@
 
 #include "manava/core/deadline.h"
 #include "manava/core/math.h"
+#include "manava/core/params.h"
 #include "manava/core/random.h"
 #include "manava/world/agent_model.h"
 
@@ -32,12 +33,23 @@ const char* ikSolverName(IkSolverKind k);
 /// The library whose Eigen::JacobiSVD<MatrixXd>::allocate the process binds ("" when none exports it).
 std::string ikSolverLibrary();
 
+/// IK attempts (planner.yaml `ik`): the original planner's randomized IK tried up to 3000 times;
+/// here the attempt count is the reproducible limit and the time budget a safety cap.
 struct IkParams {
-  int restarts = 12;
-  int iterations = 150;
-  double tolerance = 0.002;
-  double budget_ms = 15;
+  int restarts = 8;          ///< random restarts after the seeded attempt
+  int iterations = 80;       ///< solver iterations per attempt
+  double tolerance = 0.002;  ///< m position error; the same in rad for orientation
+  double budget_ms = 100;    ///< safety cap per query
   IkSolverKind solver = IkSolverKind::kLma;
+
+  template <class Self, class Visit>
+  static void fields(Self& p, Visit&& v) {
+    v("restarts", p.restarts, params::between(0, 10000));
+    v("iterations", p.iterations, params::between(1, 100000));
+    v("tolerance", p.tolerance, params::positive());
+    v("budget_ms", p.budget_ms, params::positive());
+    v("solver", p.solver, params::names<IkSolverKind>({{"lma", IkSolverKind::kLma}, {"nr-jl", IkSolverKind::kNrJl}}));
+  }
 };
 
 class ArmKinematics {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "manava/core/math.h"
+#include "manava/core/params.h"
 #include "manava/manipulation/arm_kinematics.h"
 #include "manava/perspective/effort.h"
 
@@ -57,32 +58,73 @@ struct TaskSet {
   const TaskSpec& at(TaskType t) const { return tasks.at(t); }
 };
 
+/// Search of places and orientations (spec ch07 §3, original code values).
+struct SearchParams {
+  double orientation_step = deg2rad(40);  ///< Euler grid in space, 9^3 (get_placements_in_3D)
+  double place_offset = 0.01;             ///< m above the support (get_placements_at_position)
+  int max_places = 400;                   ///< places tried per effort step, best weight first
+
+  template <class Self, class Visit>
+  static void fields(Self& p, Visit&& v) {
+    v("orientation_step", p.orientation_step, params::degrees(params::between(5, 180)));
+    v("place_offset", p.place_offset, params::nonNegative());
+    v("max_places", p.max_places, params::between(1, 100000));
+  }
+};
+
+/// Arm motions (spec ch07 §2.8, original code values).
+struct MotionParams {
+  double approach = 0.10;         ///< m, pre-grasp and retreat offset along the approach
+  double lift = 0.15;             ///< m, lift after grasping
+  int planner_iterations = 3000;  ///< RRTConnect iterations per segment (the reproducible limit)
+  double planner_ms = 1000;       ///< safety cap per segment
+  double range = 0.6;             ///< rad, RRTConnect step
+  double check_step = 0.02;       ///< rad, motion-check resolution
+  double output_step = 0.05;      ///< rad, waypoint spacing of the trajectories
+  double joint_speed = 0.6;       ///< rad/s for the time stamps
+
+  template <class Self, class Visit>
+  static void fields(Self& p, Visit&& v) {
+    v("approach", p.approach, params::nonNegative());
+    v("lift", p.lift, params::nonNegative());
+    v("planner_iterations", p.planner_iterations, params::between(1, 10000000));
+    v("planner_ms", p.planner_ms, params::positive());
+    v("range", p.range, params::positive());
+    v("check_step", p.check_step, params::positive());
+    v("output_step", p.output_step, params::positive());
+    v("joint_speed", p.joint_speed, params::positive());
+  }
+};
+
+struct VisibilityParams {
+  int samples = 160;  ///< surface points of the object, area-weighted, fixed seed
+
+  template <class Self, class Visit>
+  static void fields(Self& p, Visit&& v) {
+    v("samples", p.samples, params::between(8, 100000));
+  }
+};
+
+/// data/manipulation/planner.yaml, through the core params facility (core/params.h): strict keys
+/// and ranges, the JSON echo of `manava plan --json` ("params").
 struct PlannerParams {
-  // search
-  double orientation_step = deg2rad(40);
-  double place_offset = 0.01;
-  int max_places = 400;
-  // ik
-  int ik_restarts = 12;
-  int ik_iterations = 150;
-  double ik_tolerance = 0.002;
-  double ik_budget_ms = 15;
-  IkSolverKind ik_solver = IkSolverKind::kLma;
-  // motion
-  double approach = 0.10;
-  double lift = 0.15;
-  int planner_iterations = 3000;
-  double planner_ms = 1000;
-  double range = 0.6;
-  double check_step = 0.02;
-  double output_step = 0.05;
-  double joint_speed = 0.6;
-  // visibility
-  int vis_samples = 160;
+  SearchParams search;
+  IkParams ik;
+  MotionParams motion;
+  VisibilityParams visibility;
+
+  template <class Self, class Visit>
+  static void fields(Self& p, Visit&& v) {
+    v("search", p.search);
+    v("ik", p.ik);
+    v("motion", p.motion);
+    v("visibility", p.visibility);
+  }
 };
 
 /// @throws InputError (file, line, key, expected, got).
 TaskSet loadTaskSet(const std::filesystem::path& file, const perspective::EffortHierarchy& h);
+/// Defaults overridden by the file (keys absent from it keep their defaults).
 PlannerParams loadPlannerParams(const std::filesystem::path& file);
 /// data/manipulation/{tasks,planner}.yaml, loaded once.
 const TaskSet& defaultTaskSet();
