@@ -39,6 +39,7 @@ struct PickResult {
   std::string failure;  ///< empty on success
   Eigen::VectorXd qa_pre, qa_grasp, qa_lift;
   JointPath reach, approach, lift;
+  bool reach_planned = false;  ///< the reach path is planned by the motion stage, once
 };
 
 /// How the object takes part in a configuration check.

@@ -397,10 +397,8 @@ class Stages {
     if (!segmentValid(r.qa_grasp, r.qa_lift, ctx_.validity(arm, lifting), ctx_.params.motion.check_step))
       return fail(r, "lift collides");
     if (auto why = ctx_.configInvalid(arm, q0, obstacle); !why.empty()) return fail(r, "start configuration: " + why);
-    MotionRequest mr = motion(arm, q0, r.qa_pre, obstacle, mixSeed(4, {au, gu}));
-    auto path = planArmMotion(mr);
-    if (!path) return fail(r, "no path to the pre-grasp");
-    r.reach = *path;
+    // The reach path to the pre-grasp is planned by the motion stage, last: motion planning is the
+    // most expensive check and most candidates fail a cheaper one first (spec §2.5 order).
     r.approach = {r.qa_pre, r.qa_grasp};
     r.lift = {r.qa_grasp, r.qa_lift};
     return r;
@@ -488,8 +486,31 @@ class Stages {
     sink.pass(c);
   }
 
-  // ---- 9: carry and place / hold, release, retreat (block 7-B) ----
+  /// The reach path from the start configuration to the pre-grasp, planned once per arm x grasp
+  /// (a failure is cached with the pick, so the grasp is not tried again).
+  bool planReach(int arm, int gi, StageSink<Candidate>& sink) {
+    PickResult& pk = ctx_.picks.at({arm, gi});
+    if (!pk.reach_planned) {
+      pk.reach_planned = true;
+      const ArmKinematics& k = ctx_.arms[static_cast<std::size_t>(arm)];
+      const ObjectMode obstacle{ObjectMode::kObstacle, ctx_.X_WO0, {}};
+      const auto au = static_cast<std::uint64_t>(arm), gu = static_cast<std::uint64_t>(gi);
+      auto path = planArmMotion(motion(arm, k.armOf(ctx_.robot->q), pk.qa_pre, obstacle, mixSeed(4, {au, gu})));
+      if (path)
+        pk.reach = *path;
+      else
+        pk.failure = "no path to the pre-grasp";
+    }
+    if (!pk.failure.empty()) {
+      sink.reject(pk.failure);
+      return false;
+    }
+    return true;
+  }
+
+  // ---- 9: reach, carry and place / hold, release, retreat (block 7-B) ----
   void motionStage(const Candidate& in, StageSink<Candidate>& sink) {
+    if (!planReach(in.arm, in.grasp, sink)) return;
     const PickResult& pk = ctx_.picks.at({in.arm, in.grasp});
     const ObjectMode held = heldMode(in);
     Candidate c = in;
