@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "manava/affordance/agent_affordances.h"
 #include "planner_internal.h"
 
 namespace manava::manipulation {
@@ -66,11 +67,11 @@ PlannerContext::PlannerContext(const perspective::PerspectiveEngine& e, const Pl
       work(e.scene(), r.performer, r.object) {
   robot = &scene.agent(req.performer);
   human = &scene.agent(req.target);
-  hand = params.robot_hands.at(robot->model->name);
   if (req.simultaneous_grasp) task.simultaneous_grasp = *req.simultaneous_grasp;
   const world::Entity& obj = scene.entity(req.object);
-  props = buildObjectProps(obj.shape, hand, params);
-  samples = sampleSurface(obj.shape, params.vis_samples);
+  props =
+      objectProps(obj.shape, affordance::handNameOf(*robot), task.simultaneous_grasp, obj.props.weight_kg, obj.name);
+  samples = sampleSurface(obj.shape, params.visibility.samples);
   X_WO0 = obj.X_WE;
   object_now = X_WO0;
   initial_support = supportUnder(scene, req.object);
@@ -139,8 +140,7 @@ std::optional<Eigen::VectorXd> PlannerContext::ik(int arm, const Pose& X_WT, con
                                                   std::uint64_t key, const ObjectMode& mode, const std::string& what,
                                                   std::string& why) {
   Rng rng(mixSeed(req.seed, {key}));
-  const IkParams ip{params.ik_restarts, params.ik_iterations, params.ik_tolerance, params.ik_budget_ms,
-                    params.ik_solver};
+  const IkParams& ip = params.ik;
   std::string last;
   auto accept = [&](const Eigen::VectorXd& qa) {
     last = configInvalid(arm, qa, mode);
@@ -156,10 +156,10 @@ TrajectorySegment PlannerContext::segment(const std::string& name, bool holding,
   TrajectorySegment s;
   s.name = name;
   s.holding = holding;
-  s.q = densify(path, params.output_step);
+  s.q = densify(path, params.motion.output_step);
   double t = 0;
   for (std::size_t i = 0; i < s.q.size(); ++i) {
-    if (i > 0) t += (s.q[i] - s.q[i - 1]).cwiseAbs().maxCoeff() / params.joint_speed;
+    if (i > 0) t += (s.q[i] - s.q[i - 1]).cwiseAbs().maxCoeff() / params.motion.joint_speed;
     s.t.push_back(t);
   }
   return s;
@@ -176,9 +176,10 @@ Plan planTask(const perspective::PerspectiveEngine& engine, const PlanRequest& r
     return invalid(req, "the performer must be a robot of the scene");
   const world::Agent& robot = scene.agent(req.performer);
   if (robot.model->semantics.arms.empty()) return invalid(req, "robot '" + robot.name + "' has no arms");
-  if (!params.robot_hands.count(robot.model->name))
-    return invalid(req,
-                   "robot model '" + robot.model->name + "' has no gripper entry in data/manipulation/planner.yaml");
+  const std::string hand = affordance::handNameOf(robot);
+  if (hand.empty() || hand == "human")
+    return invalid(req, "robot model '" + robot.model->name +
+                            "' has no gripper model in the affordance layer (gripper_geometry in data/robots)");
   if (!req.target.valid() || req.target.value() >= scene.agents().size() || !scene.agent(req.target).isHuman())
     return invalid(req, "the target must be a human of the scene");
   if (!(req.deadline_ms > 0)) return invalid(req, "the deadline must be > 0 ms");
@@ -192,7 +193,7 @@ Plan planTask(const perspective::PerspectiveEngine& engine, const PlanRequest& r
   plan.task = req.task;
   plan.outcome = r.outcome;
   plan.stages = r.stages;
-  plan.ik_solver = ikSolverName(effectiveSolver(params.ik_solver));
+  plan.ik_solver = ikSolverName(effectiveSolver(params.ik.solver));
   plan.initial_facet = restingFacet(ctx.props.placements, ctx.X_WO0.linear());
   if (!r.solution) {
     if (r.deepest) {
@@ -215,6 +216,7 @@ Plan planTask(const perspective::PerspectiveEngine& engine, const PlanRequest& r
       if (j.q_index == qi) plan.joint_names.push_back(j.name);
   }
   plan.grasp = ctx.props.robot_grasps[static_cast<std::size_t>(c.grasp)];
+  plan.grasp_id = c.grasp;
   plan.X_WO = c.X_WO;
   plan.support = c.support;
   plan.facet = c.facet;

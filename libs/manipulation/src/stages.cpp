@@ -155,9 +155,9 @@ class Stages {
     sink.reject("tested at a lower effort step", retested);
     sink.reject("support is the object itself or an agent", bad_support);
     std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.w > b.w; });
-    if (cells.size() > static_cast<std::size_t>(ctx_.params.max_places)) {
-      sink.reject("beyond the place budget", static_cast<std::int64_t>(cells.size()) - ctx_.params.max_places);
-      cells.resize(static_cast<std::size_t>(ctx_.params.max_places));
+    if (cells.size() > static_cast<std::size_t>(ctx_.params.search.max_places)) {
+      sink.reject("beyond the place budget", static_cast<std::int64_t>(cells.size()) - ctx_.params.search.max_places);
+      cells.resize(static_cast<std::size_t>(ctx_.params.search.max_places));
     }
     for (const Cell& c : cells) {
       ctx_.tested_cells.insert(c.idx);
@@ -190,21 +190,22 @@ class Stages {
         opts.push_back({c, alignment(R, in.p)});
       }
     } else {
+      // Stable placements of the affordance layer (facet on the plane z = 0 of a support frame,
+      // centre of mass over its origin) at the cell, turned by each yaw.
       const Aabb sup = ctx_.scene.entityAabb(in.support);
-      const int yaws = ctx_.params.placement_yaws;
-      for (const StablePlacement& sp : ctx_.props.placements) {
-        for (int j = 0; j < yaws; ++j) {
-          const Mat3 Rz = Eigen::AngleAxisd(2.0 * kPi * j / yaws, Vec3::UnitZ()).toRotationMatrix();
-          const Mat3 R = Rz * sp.R_WO;
-          if (filter && t.top_tol && angleBetween(R.col(2), Vec3::UnitZ()) > *t.top_tol) {
+      const auto& yaws = ctx_.props.yaws;
+      const Eigen::Translation3d at(in.p.x(), in.p.y(), in.p.z() + ctx_.params.search.place_offset);
+      for (std::size_t f = 0; f < ctx_.props.placements.size(); ++f) {
+        const affordance::StablePlacement& sp = ctx_.props.placements[f];
+        for (std::size_t j = 0; j < yaws.size(); ++j) {
+          const Pose X = at * sp.at(yaws[j]);
+          if (filter && t.top_tol && angleBetween(X.linear().col(2), Vec3::UnitZ()) > *t.top_tol) {
             sink.reject("top not upright within " + deg(*t.top_tol));
             continue;
           }
-          const Vec3 com = R * ctx_.props.com_O;
-          const Vec2 base(in.p.x() - com.x(), in.p.y() - com.y());
           bool inside = true;
-          for (const Vec2& v : sp.footprint) {
-            const Vec2 w = base + (Rz.topLeftCorner<2, 2>() * v);
+          for (const Vec3& v : sp.polygon_O) {
+            const Vec3 w = X * v;
             if (w.x() < sup.min.x() || w.x() > sup.max.x() || w.y() < sup.min.y() || w.y() > sup.max.y())
               inside = false;
           }
@@ -213,11 +214,9 @@ class Stages {
             continue;
           }
           Candidate c = in;
-          c.orientation = sp.facet * yaws + j;
-          c.facet = sp.facet;
-          c.X_WO = Pose::Identity();
-          c.X_WO.linear() = R;
-          c.X_WO.translation() = Vec3(base.x(), base.y(), in.p.z() + sp.drop + ctx_.params.place_offset);
+          c.orientation = static_cast<int>(f * yaws.size() + j);
+          c.facet = static_cast<int>(f);
+          c.X_WO = X;
           opts.push_back({c, -sp.stability});
         }
       }
@@ -240,8 +239,10 @@ class Stages {
   void graspSet(const Candidate& in, StageSink<Candidate>& sink) {
     if (ctx_.props.robot_grasps.empty()) {
       const Aabb b = shapeAabb(ctx_.scene.entity(ctx_.req.object).shape, Pose::Identity());
-      sink.reject(fmt::format("no grasp fits the gripper opening ({:.2f} m; object {:.2f} x {:.2f} x {:.2f} m)",
-                              ctx_.hand.opening, b.size().x(), b.size().y(), b.size().z()));
+      double opening = 0;
+      for (const auto& m : ctx_.props.robot_hand.modes) opening = std::max(opening, m.max_opening);
+      sink.reject(fmt::format("no grasp fits the gripper opening ({:.3f} m; object {:.2f} x {:.2f} x {:.2f} m)",
+                              opening, b.size().x(), b.size().y(), b.size().z()));
       return;
     }
     bool any = false;
@@ -294,10 +295,10 @@ class Stages {
           sink.reject("pick failed before (cached)");
           continue;
         }
-        const Grasp& gr = ctx_.props.robot_grasps[static_cast<std::size_t>(g)];
+        const affordance::Grasp& gr = ctx_.props.robot_grasps[static_cast<std::size_t>(g)];
         const Pose X0 = ctx_.X_WO0 * gr.X_OG, X1 = in.X_WO * gr.X_OG;
-        ranked.emplace_back(angleBetween(X0.linear().col(2), X0.translation() - sh) +
-                                angleBetween(X1.linear().col(2), X1.translation() - sh),
+        ranked.emplace_back(angleBetween(approachAxis(X0), X0.translation() - sh) +
+                                angleBetween(approachAxis(X1), X1.translation() - sh),
                             g);
       }
       std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
@@ -316,7 +317,8 @@ class Stages {
     slot.emplace();
     const auto& sem = ctx_.robot->model->semantics.arms[static_cast<std::size_t>(arm)];
     const Pose X_WT0 = ctx_.X_WL0[static_cast<std::size_t>(sem.hand_link)];
-    for (const Grasp& g : ctx_.props.robot_grasps) {
+    for (std::size_t gi = 0; gi < ctx_.props.robot_grasps.size(); ++gi) {
+      const int g = static_cast<int>(gi);
       // Free-flying gripper at the grasp on the object where it lies now (spec §2.5 row 3).
       const Pose X_WT = ctx_.toolPose(g, ctx_.X_WO0);
       std::vector<Pose> X = ctx_.X_WL0;
@@ -328,12 +330,11 @@ class Stages {
         sink.reject("gripper collides with " + hit + " at the current pose");
         continue;
       }
-      if (ctx_.task.simultaneous_grasp &&
-          compatibleHumanGrasps(g, ctx_.hand, ctx_.props.human_grasps, ctx_.params.human_hand).empty()) {
+      if (ctx_.task.simultaneous_grasp && ctx_.props.compatible[gi].empty()) {
         sink.reject("no compatible human grasp remains");
         continue;
       }
-      slot->push_back(g.id);
+      slot->push_back(g);
     }
     return *slot;
   }
@@ -342,7 +343,7 @@ class Stages {
   void wrist(const Candidate& in, StageSink<Candidate>& sink) {
     if (ctx_.task.wrist_tol) {
       const Pose X_WG = in.X_WO * ctx_.props.robot_grasps[static_cast<std::size_t>(in.grasp)].X_OG;
-      if (angleBetween(X_WG.linear().col(2), ctx_.eye - X_WG.translation()) > *ctx_.task.wrist_tol) {
+      if (angleBetween(approachAxis(X_WG), ctx_.eye - X_WG.translation()) > *ctx_.task.wrist_tol) {
         sink.reject(fmt::format("wrist not toward {} within {}", ctx_.human->name, deg(*ctx_.task.wrist_tol)));
         return;
       }
@@ -364,10 +365,9 @@ class Stages {
 
   PickResult computePick(int arm, int gi) {
     PickResult r;
-    const Grasp& g = ctx_.props.robot_grasps[static_cast<std::size_t>(gi)];
     const auto& sem = ctx_.robot->model->semantics.arms[static_cast<std::size_t>(arm)];
     const ArmKinematics& k = ctx_.arms[static_cast<std::size_t>(arm)];
-    const Pose X_WT = ctx_.toolPose(g, ctx_.X_WO0);
+    const Pose X_WT = ctx_.toolPose(gi, ctx_.X_WO0);
     if ((X_WT.translation() - ctx_.X_WL0[static_cast<std::size_t>(sem.shoulder_link)].translation()).norm() >
         ctx_.reach_length[static_cast<std::size_t>(arm)]) {
       r.failure = "grasp beyond the arm's length";
@@ -381,26 +381,24 @@ class Stages {
     auto qg = ctx_.ik(arm, X_WT, q0, mixSeed(1, {au, gu}), ignored, "the grasp", why);
     if (!qg) return fail(r, why);
     r.qa_grasp = *qg;
-    const Pose X_pre = ctx_.X_WO0 * g.X_OG * Eigen::Translation3d(0, 0, -ctx_.params.approach) * ctx_.hand.X_GT;
+    const Pose X_pre = ctx_.backedOff(gi, ctx_.X_WO0, ctx_.params.motion.approach);
     auto qp = ctx_.ik(arm, X_pre, r.qa_grasp, mixSeed(2, {au, gu}), obstacle, "the pre-grasp", why);
     if (!qp) return fail(r, why);
     r.qa_pre = *qp;
     const ObjectMode held{ObjectMode::kAttached, X_WT.inverse() * ctx_.X_WO0, {}};
-    const Pose X_lift = Eigen::Translation3d(0, 0, ctx_.params.lift) * X_WT;
+    const Pose X_lift = Eigen::Translation3d(0, 0, ctx_.params.motion.lift) * X_WT;
     auto ql = ctx_.ik(arm, X_lift, r.qa_grasp, mixSeed(3, {au, gu}), held, "the lift", why);
     if (!ql) return fail(r, why);
     r.qa_lift = *ql;
-    if (!segmentValid(r.qa_pre, r.qa_grasp, ctx_.validity(arm, ignored), ctx_.params.check_step))
+    if (!segmentValid(r.qa_pre, r.qa_grasp, ctx_.validity(arm, ignored), ctx_.params.motion.check_step))
       return fail(r, "approach to the grasp collides");
     ObjectMode lifting = held;
     if (ctx_.initial_support.valid()) lifting.ignore.push_back(ctx_.initial_support);
-    if (!segmentValid(r.qa_grasp, r.qa_lift, ctx_.validity(arm, lifting), ctx_.params.check_step))
+    if (!segmentValid(r.qa_grasp, r.qa_lift, ctx_.validity(arm, lifting), ctx_.params.motion.check_step))
       return fail(r, "lift collides");
     if (auto why = ctx_.configInvalid(arm, q0, obstacle); !why.empty()) return fail(r, "start configuration: " + why);
-    MotionRequest mr = motion(arm, q0, r.qa_pre, obstacle, mixSeed(4, {au, gu}));
-    auto path = planArmMotion(mr);
-    if (!path) return fail(r, "no path to the pre-grasp");
-    r.reach = *path;
+    // The reach path to the pre-grasp is planned by the motion stage, last: motion planning is the
+    // most expensive check and most candidates fail a cheaper one first (spec §2.5 order).
     r.approach = {r.qa_pre, r.qa_grasp};
     r.lift = {r.qa_grasp, r.qa_lift};
     return r;
@@ -424,10 +422,10 @@ class Stages {
       mr.upper[i] = k.upper(i);
     }
     mr.valid = ctx_.validity(arm, mode);
-    mr.check_step = ctx_.params.check_step;
-    mr.range = ctx_.params.range;
-    mr.budget_ms = ctx_.params.planner_ms;
-    mr.max_iterations = ctx_.params.planner_iterations;
+    mr.check_step = ctx_.params.motion.check_step;
+    mr.range = ctx_.params.motion.range;
+    mr.budget_ms = ctx_.params.motion.planner_ms;
+    mr.max_iterations = ctx_.params.motion.planner_iterations;
     mr.seed = mixSeed(ctx_.req.seed, {seed});
     mr.deadline = ctx_.deadline;
     return mr;
@@ -438,12 +436,10 @@ class Stages {
                          static_cast<std::uint64_t>(c.arm), static_cast<std::uint64_t>(c.grasp)});
   }
 
-  const Grasp& graspOf(const Candidate& c) const { return ctx_.props.robot_grasps[static_cast<std::size_t>(c.grasp)]; }
-
   // ---- 6: collision-free place IK with the object attached (blocks 7-A, CFC) ----
   void placeIk(const Candidate& in, StageSink<Candidate>& sink) {
     const auto& sem = ctx_.robot->model->semantics.arms[static_cast<std::size_t>(in.arm)];
-    const Pose X_WT = ctx_.toolPose(graspOf(in), in.X_WO);
+    const Pose X_WT = ctx_.toolPose(in.grasp, in.X_WO);
     if ((X_WT.translation() - ctx_.X_WL0[static_cast<std::size_t>(sem.shoulder_link)].translation()).norm() >
         ctx_.reach_length[static_cast<std::size_t>(in.arm)]) {
       sink.reject("place beyond the arm's length");
@@ -463,7 +459,7 @@ class Stages {
   }
 
   ObjectMode heldMode(const Candidate& c) const {
-    return {ObjectMode::kAttached, ctx_.toolPose(graspOf(c), Pose::Identity()).inverse(), {}};
+    return {ObjectMode::kAttached, ctx_.toolPose(c.grasp, Pose::Identity()).inverse(), {}};
   }
 
   // ---- 8: visibility from the target's eye, robot posed (§7.5.6) ----
@@ -490,8 +486,31 @@ class Stages {
     sink.pass(c);
   }
 
-  // ---- 9: carry and place / hold, release, retreat (block 7-B) ----
+  /// The reach path from the start configuration to the pre-grasp, planned once per arm x grasp
+  /// (a failure is cached with the pick, so the grasp is not tried again).
+  bool planReach(int arm, int gi, StageSink<Candidate>& sink) {
+    PickResult& pk = ctx_.picks.at({arm, gi});
+    if (!pk.reach_planned) {
+      pk.reach_planned = true;
+      const ArmKinematics& k = ctx_.arms[static_cast<std::size_t>(arm)];
+      const ObjectMode obstacle{ObjectMode::kObstacle, ctx_.X_WO0, {}};
+      const auto au = static_cast<std::uint64_t>(arm), gu = static_cast<std::uint64_t>(gi);
+      auto path = planArmMotion(motion(arm, k.armOf(ctx_.robot->q), pk.qa_pre, obstacle, mixSeed(4, {au, gu})));
+      if (path)
+        pk.reach = *path;
+      else
+        pk.failure = "no path to the pre-grasp";
+    }
+    if (!pk.failure.empty()) {
+      sink.reject(pk.failure);
+      return false;
+    }
+    return true;
+  }
+
+  // ---- 9: reach, carry and place / hold, release, retreat (block 7-B) ----
   void motionStage(const Candidate& in, StageSink<Candidate>& sink) {
+    if (!planReach(in.arm, in.grasp, sink)) return;
     const PickResult& pk = ctx_.picks.at({in.arm, in.grasp});
     const ObjectMode held = heldMode(in);
     Candidate c = in;
@@ -507,9 +526,9 @@ class Stages {
       sink.pass(c);
       return;
     }
-    const Pose X_WT = ctx_.toolPose(graspOf(in), in.X_WO);
+    const Pose X_WT = ctx_.toolPose(in.grasp, in.X_WO);
     std::string why;
-    auto qa_above = ctx_.ik(in.arm, Eigen::Translation3d(0, 0, ctx_.params.lift) * X_WT, in.qa_place,
+    auto qa_above = ctx_.ik(in.arm, Eigen::Translation3d(0, 0, ctx_.params.motion.lift) * X_WT, in.qa_place,
                             candidateKey(in, 7), held, "above the place", why);
     if (!qa_above) {
       sink.reject("no free configuration above the place");
@@ -520,15 +539,16 @@ class Stages {
       sink.reject("no carry path");
       return;
     }
-    if (!segmentValid(*qa_above, in.qa_place, ctx_.validity(in.arm, held), ctx_.params.check_step)) {
+    if (!segmentValid(*qa_above, in.qa_place, ctx_.validity(in.arm, held), ctx_.params.motion.check_step)) {
       sink.reject("lowering onto the support collides");
       return;
     }
-    const Pose X_ret = in.X_WO * graspOf(in).X_OG * Eigen::Translation3d(0, 0, -ctx_.params.approach) * ctx_.hand.X_GT;
+    const Pose X_ret = ctx_.backedOff(in.grasp, in.X_WO, ctx_.params.motion.approach);
     const ObjectMode placed{ObjectMode::kObstacle, in.X_WO, {}};
     const ObjectMode released{ObjectMode::kIgnored, Pose::Identity(), {}};
     auto qa_ret = ctx_.ik(in.arm, X_ret, in.qa_place, candidateKey(in, 9), placed, "the retreat", why);
-    if (!qa_ret || !segmentValid(in.qa_place, *qa_ret, ctx_.validity(in.arm, released), ctx_.params.check_step)) {
+    if (!qa_ret ||
+        !segmentValid(in.qa_place, *qa_ret, ctx_.validity(in.arm, released), ctx_.params.motion.check_step)) {
       sink.reject("no retreat from the placed object");
       return;
     }
@@ -569,7 +589,7 @@ class Stages {
 
   const std::vector<Mat3>& spaceRotations() {
     if (!rotations_.empty()) return rotations_;
-    const int n = std::max(1, static_cast<int>(std::lround(2 * kPi / ctx_.params.orientation_step)));
+    const int n = std::max(1, static_cast<int>(std::lround(2 * kPi / ctx_.params.search.orientation_step)));
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k) {
