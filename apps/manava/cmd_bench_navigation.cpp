@@ -13,8 +13,8 @@
 namespace {
 /// `--eval SET`: every planner on an issue-16 evaluation set (yielding people); medians and 95 %
 /// bootstrap intervals per planner, and the must-show comparison of social against predictive.
-int runEvaluation(const std::string& set, int limit, const std::vector<manava::navigation::PlannerKind>& kinds,
-                  bool json) {
+int runEvaluation(const std::string& set, int limit, const std::vector<int>& shard,
+                  const std::vector<manava::navigation::PlannerKind>& kinds, bool json) {
   using namespace manava::navigation;
   const RuleSet rules = defaultRuleSet();
   std::vector<Scenario> suite = evaluationScenarios(manava::sharedDataDir(), set);
@@ -29,6 +29,13 @@ int runEvaluation(const std::string& set, int limit, const std::vector<manava::n
     const double step = static_cast<double>(suite.size()) / limit;
     for (int i = 0; i < limit; ++i) picked.push_back(std::move(suite[static_cast<std::size_t>(i * step)]));
     suite = std::move(picked);
+  }
+  if (shard.size() == 2) {  // runs i with i mod N = K: N processes share the set
+    std::vector<Scenario> mine;
+    for (std::size_t i = 0; i < suite.size(); ++i) {
+      if (static_cast<int>(i % static_cast<std::size_t>(shard[1])) == shard[0]) mine.push_back(std::move(suite[i]));
+    }
+    suite = std::move(mine);
   }
   nlohmann::json j;
   j["set"] = set;
@@ -114,18 +121,28 @@ MANAVA_BENCH_TARGET(
           std::vector<std::string>{"social", "predictive", "dwa", "social_force", "reactive"});
       sub.add_option("--eval", *eval,
                      "run an issue-16 evaluation set instead (people yield): open (216 runs) | "
-                     "laas (108 runs)")
+                     "laas (216 runs)")
           ->check(CLI::IsMember({"open", "laas"}));
       sub.add_option("--limit", *limit, "--eval: at most this many runs per planner, spread over the set")
           ->check(CLI::Range(1, 100000));
+      auto shard = std::make_shared<std::vector<int>>();
+      sub.add_option("--shard", *shard, "--eval: K,N runs only those whose index mod N is K (N processes share a set)")
+          ->delimiter(',')
+          ->expected(2)
+          ->check(CLI::Range(0, 1000));
       sub.add_option("--planners", *planners, "--eval: planners to compare")
           ->delimiter(',')
           ->check(CLI::IsMember({"social", "predictive", "dwa", "social_force", "reactive", "shortest", "voronoi"}));
-      return [json, pairs, extended, eval, limit, planners] {
+      return [json, pairs, extended, eval, limit, shard, planners] {
         if (!eval->empty()) {
           std::vector<manava::navigation::PlannerKind> kinds;
           for (const std::string& p : *planners) kinds.push_back(*manava::navigation::plannerKindFromString(p));
-          return runEvaluation(*eval, *limit, kinds, *json);
+          if (!shard->empty() && (*shard)[0] >= (*shard)[1]) {
+            std::fprintf(stderr, "manava bench navigation: --shard K,N needs K < N (got %d,%d)\n", (*shard)[0],
+                         (*shard)[1]);
+            return 2;
+          }
+          return runEvaluation(*eval, *limit, *shard, kinds, *json);
         }
         using namespace manava::navigation;
         const RuleSet rules = defaultRuleSet();

@@ -35,8 +35,28 @@ reengagement:
   front_offset_m: 1.8      # P0: following-region point in front of the person
   exit_offset_m: 1.5       # P3: exit point toward P_IG
   with_person_m: 3.5       # goal reached with the person: person within the max social distance
+  side_dead_band_m: 0.3    # |lateral| below this counts as on the person's axis (the side falls back)
+  goal_ahead_deg: 30       # P_IG within this of the person's heading: "goal straight ahead"
+  chord_check_from_m: 1.2  # farther than this from the meeting point, the first chord ...
+  chord_clearance_m: 0.9   # ... must keep this from the person there, else it goes behind them (P4)
 search:
   last_seen_radius_m: 0.6
+driving:
+  fetch_near_m: 1.2        # deviating: within this of the visible person, already at fetch speed
+  in_the_way_cos: 0.7      # the guided person is in the way within acos(0.7) = 45.6 deg ahead ...
+  in_the_way_gap_m: 0.35   # ... and nearer than this body gap: stop
+  chase_stop_m: 1.2        # follow-person baseline: stop this near the person it chases
+tracking:                  # navigation::PathTracker as the guide drives it (docs/navigation.md)
+  lookahead_m: 0.5
+  turn_gain: 2.5
+  turn_in_place_deg: 60    # beyond this heading error ...
+  turn_speed_fraction: 0.1 # ... keep 10 % of the speed (creep on, so the person sees the guide go on)
+  slow_down_m: 0.6
+  min_speed_fraction: 1.0  # no linear slow-down: the approach cap below does it
+  approach_speed_per_m: 1.0  # speed <= 1 m/s per metre left ...
+  approach_min_mps: 0.15     # ... but not below 0.15 m/s
+  stop_within_m: 0.05      # a lookahead point nearer than this: stop
+  progress_window: 60
 # First matching transition of the current state wins. hold_s: the trigger held that long
 # (since it became true, not before entering the state); after_s: time in the state.
 transitions:

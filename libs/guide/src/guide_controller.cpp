@@ -57,34 +57,15 @@ std::vector<Vec2> resample(const std::vector<Vec2>& path, double step_m) {
 
 }  // namespace
 
-RobotCommand PathFollower::command(const navigation::RobotState& r, double v) {
-  if (path_.empty()) return {0.0, 0.0};
-  // Advance the progress index to the closest point ahead (bounded window keeps it monotone).
-  std::size_t best = progress_;
-  double best_d = (path_[progress_] - r.p_M).norm();
-  for (std::size_t i = progress_; i < std::min(path_.size(), progress_ + 60); ++i) {
-    const double d = (path_[i] - r.p_M).norm();
-    if (d < best_d) {
-      best_d = d;
-      best = i;
-    }
-  }
-  progress_ = best;
-  std::size_t look = progress_;
-  while (look + 1 < path_.size() && (path_[look] - r.p_M).norm() < 0.5) ++look;
-  const Vec2 d = path_[look] - r.p_M;
-  if (d.norm() < 0.05) return {0.0, 0.0};
-  const double err = wrapAngle(std::atan2(d.y(), d.x()) - r.theta_rad);
-  const double turn_slow = std::abs(err) > deg2rad(60.0) ? 0.1 : std::cos(err);
-  const double remaining = (path_.back() - r.p_M).norm();
-  const double v_end = std::min(v, std::max(0.15, remaining));
-  return {std::max(0.0, v_end * turn_slow), 2.5 * err};
+RobotCommand trackPath(navigation::PathTracker& tracker, const navigation::RobotState& r, double v) {
+  if (tracker.path().empty()) return {0.0, 0.0};
+  return tracker.command(r, tracker.path().back(), v);
 }
 
 // ---------------------------------------------------------------------------------------------
 
 GuideController::GuideController(GuideParams params, navigation::RuleSet rules, int person)
-    : params_(std::move(params)), rules_(std::move(rules)), person_(person) {}
+    : params_(std::move(params)), rules_(std::move(rules)), person_(person), follower_(params_.tracking) {}
 
 void GuideController::reset(const WorldView& view, const Vec2& goal) {
   goal_ = goal;
@@ -334,7 +315,7 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
     case GuideState::kSlow: v = params_.nominal_speed_mps * speedScale(d, th); break;
     case GuideState::kDeviate:
       v = follower_.progress() + 1 < fetch_from_ ? params_.deviate_speed_mps : params_.fetch_speed_mps;
-      if (visible && to_robot.norm() < 1.2) v = std::min(v, params_.fetch_speed_mps);
+      if (visible && to_robot.norm() < params_.fetch_near_m) v = std::min(v, params_.fetch_speed_mps);
       break;
     case GuideState::kSearch:
       // At the end of the search path: stand and look (no dithering around the end point).
@@ -343,13 +324,15 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
     default: v = 0.0;
   }
   if (v <= 0.0) return {0.0, 0.0};
-  RobotCommand cmd = follower_.command(robot, v);
+  RobotCommand cmd = trackPath(follower_, robot, v);
   // Never drive into the guided person.
   if (visible) {
     const Vec2 fwd(std::cos(robot.theta_rad), std::sin(robot.theta_rad));
     const Vec2 rel = h.p_M - robot.p_M;
-    // Only a person in the way (within ±45° ahead) stops the robot; one beside it does not.
-    if (rel.dot(fwd) > 0.7 * rel.norm() && rel.norm() < rules_.robot.radius_m + h.radius_m + 0.35) cmd.v_mps = 0.0;
+    // Only a person in the way (within about ±45° ahead) stops the robot; one beside it does not.
+    if (rel.dot(fwd) > params_.in_the_way_cos * rel.norm() &&
+        rel.norm() < rules_.robot.radius_m + h.radius_m + params_.in_the_way_gap_m)
+      cmd.v_mps = 0.0;
   }
   return cmd;
 }
@@ -357,7 +340,11 @@ RobotCommand GuideController::control(const WorldView& view, std::vector<SimEven
 // ---------------------------------------------------------------------------------------------
 
 WaitAndMoveController::WaitAndMoveController(GuideParams params, navigation::RuleSet rules, int person, double behind_m)
-    : params_(std::move(params)), rules_(std::move(rules)), person_(person), behind_m_(behind_m) {}
+    : params_(std::move(params)),
+      rules_(std::move(rules)),
+      person_(person),
+      behind_m_(behind_m),
+      follower_(params_.tracking) {}
 
 void WaitAndMoveController::reset(const WorldView& view, const Vec2& goal) {
   navigation::SocialPlanner planner(view.known_map, view.structure, rules_);
@@ -377,12 +364,16 @@ RobotCommand WaitAndMoveController::control(const WorldView& view, std::vector<S
     if (!moving_) ++stops_;
     events.push_back({view.t_s, moving_ ? "baseline_move" : "baseline_wait", "person not right behind", -1, "", 0.0});
   }
-  return moving_ ? follower_.command(view.robot, params_.nominal_speed_mps) : RobotCommand{0.0, 0.0};
+  return moving_ ? trackPath(follower_, view.robot, params_.nominal_speed_mps) : RobotCommand{0.0, 0.0};
 }
 
 FollowPersonController::FollowPersonController(GuideParams params, navigation::RuleSet rules, int person,
                                                double close_m)
-    : params_(std::move(params)), rules_(std::move(rules)), person_(person), close_m_(close_m) {}
+    : params_(std::move(params)),
+      rules_(std::move(rules)),
+      person_(person),
+      close_m_(close_m),
+      follower_(params_.tracking) {}
 
 void FollowPersonController::reset(const WorldView& view, const Vec2& goal) {
   goal_ = goal;
@@ -422,8 +413,8 @@ RobotCommand FollowPersonController::control(const WorldView& view, std::vector<
   } else if (chasing_ && view.t_s - last_plan_ >= 1.0) {
     replan(view, last_seen_);
   }
-  if (chasing_ && dist < 1.2) return {0.0, 0.0};
-  return follower_.command(view.robot, params_.nominal_speed_mps);
+  if (chasing_ && dist < params_.chase_stop_m) return {0.0, 0.0};
+  return trackPath(follower_, view.robot, params_.nominal_speed_mps);
 }
 
 }  // namespace manava::guide

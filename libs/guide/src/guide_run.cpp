@@ -9,6 +9,7 @@
 #include "manava/core/file_io.h"
 #include "manava/navigation/behaviours.h"
 #include "manava/navigation/grid_search.h"
+#include "manava/navigation/social_cost.h"
 
 namespace manava::guide {
 namespace {
@@ -52,6 +53,7 @@ void personComfort(const GuideRun& run, const navigation::RuleSet& rules, GuideM
   const auto& R = run.sim.robot;
   const auto& H = run.sim.people[0];
   const double touch = rules.robot.radius_m + run.sim.person_radii[0];
+  const navigation::SocialCostModel model(rules);  // the navigation layer's regions
   bool was = false;
   for (std::size_t k = 0; k < std::min(R.size(), H.size()); ++k) {
     const bool now = H[k].active && (H[k].p_M - R[k].p_M).norm() < touch;
@@ -63,8 +65,7 @@ void personComfort(const GuideRun& run, const navigation::RuleSet& rules, GuideM
     h.v_M = H[k].v_M;
     h.facing_rad = H[k].heading_rad;
     h.radius_m = run.sim.person_radii[0];
-    const navigation::Zone z = rules.proximity.zoneOf(h.toLocal(R[k].p_M, rules.groups.moving_speed_mps));
-    if (z == navigation::Zone::kIntimate || z == navigation::Zone::kPersonal)
+    if (model.inPersonalSpace(h.toLocal(R[k].p_M, rules.groups.moving_speed_mps)))
       m.person_personal_time_s += H[k].t_s - H[k - 1].t_s;
   }
 }

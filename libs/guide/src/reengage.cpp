@@ -124,12 +124,12 @@ DeviationPlan deviationPoints(const Vec2& robot, const MeetingPoint& meet, const
   const Vec2 gl = local(meet.p_M, h, ig);
   plan.robot_region = regionOf(meet.p_M, h, robot);
   plan.goal_region = regionOf(meet.p_M, h, ig);
-  const auto sideOf = [](const Vec2& l, int fallback) {
-    return std::abs(l.y()) < 0.3 ? fallback : (l.y() > 0 ? 1 : -1);
+  const auto sideOf = [&prm](const Vec2& l, int fallback) {
+    return std::abs(l.y()) < prm.side_dead_band_m ? fallback : (l.y() > 0 ? 1 : -1);
   };
   const int robot_side = sideOf(rl, 1);
   const double goal_angle = std::abs(std::atan2(gl.y(), gl.x()));
-  const bool goal_straight_ahead = goal_angle < deg2rad(30.0);
+  const bool goal_straight_ahead = goal_angle < deg2rad(prm.goal_ahead_deg);
   plan.goal_side = goal_straight_ahead ? robot_side : sideOf(gl, robot_side);
   const bool robot_front = plan.robot_region == Region::kFrontLeft || plan.robot_region == Region::kFrontRight;
   const bool robot_back = plan.robot_region == Region::kBackLeft || plan.robot_region == Region::kBackRight;
@@ -174,8 +174,8 @@ DeviationPlan deviationPoints(const Vec2& robot, const MeetingPoint& meet, const
     if (!ok) continue;
     // Never run the straight chord through the person's personal space at the meeting point.
     const Vec2 prev = plan.points_M.empty() ? robot : plan.points_M.back();
-    if (name != "P3" && plan.points_M.empty() && (robot - meet.p_M).norm() > 1.2 &&
-        segmentPointDistance(prev, q, meet.p_M) < 0.9 && !robot_front) {
+    if (name != "P3" && plan.points_M.empty() && (robot - meet.p_M).norm() > prm.chord_check_from_m &&
+        segmentPointDistance(prev, q, meet.p_M) < prm.chord_clearance_m && !robot_front) {
       const Vec2 behind = world({-prm.front_offset_m, 0.0});
       if (search.lineFree(behind, behind, robot_radius) && (behind - robot).norm() > 0.5) {
         plan.names.push_back("P4");

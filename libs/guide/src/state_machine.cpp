@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "manava/core/file_io.h"
+#include "manava/core/params.h"
 
 namespace manava::guide {
 namespace {
@@ -70,7 +71,8 @@ std::vector<const Transition*> GuideParams::from(GuideState s) const {
 }
 
 GuideParams guideParamsFromYaml(const YamlValue& doc) {
-  doc.allowOnly({"variances", "thresholds", "speeds", "perception", "reengagement", "search", "transitions"});
+  doc.allowOnly({"variances", "thresholds", "speeds", "perception", "reengagement", "search", "driving", "tracking",
+                 "transitions"});
   GuideParams p;
   {
     const YamlValue v = doc.at("variances");
@@ -121,7 +123,8 @@ GuideParams guideParamsFromYaml(const YamlValue& doc) {
   {
     const YamlValue s = doc.at("reengagement");
     s.allowOnly({"prediction_horizon_s", "prediction_step_s", "side_offset_m", "side_ahead_m", "front_offset_m",
-                 "exit_offset_m", "with_person_m"});
+                 "exit_offset_m", "with_person_m", "side_dead_band_m", "goal_ahead_deg", "chord_check_from_m",
+                 "chord_clearance_m"});
     p.prediction_horizon_s = s.at("prediction_horizon_s").asPositive();
     p.prediction_step_s = s.at("prediction_step_s").asPositive();
     // Bounded work: predictions cost horizon / step steps per decision.
@@ -134,15 +137,33 @@ GuideParams guideParamsFromYaml(const YamlValue& doc) {
     p.front_offset_m = s.at("front_offset_m").asPositive();
     p.exit_offset_m = s.at("exit_offset_m").asPositive();
     p.with_person_m = s.at("with_person_m").asPositive();
+    if (auto x = s.find("side_dead_band_m")) p.side_dead_band_m = x->asNonNegative();
+    if (auto x = s.find("goal_ahead_deg")) {
+      p.goal_ahead_deg = x->asNonNegative();
+      if (p.goal_ahead_deg > 180.0) x->fail("an angle in [0, 180] degrees", x->describe());
+    }
+    if (auto x = s.find("chord_check_from_m")) p.chord_check_from_m = x->asNonNegative();
+    if (auto x = s.find("chord_clearance_m")) p.chord_clearance_m = x->asNonNegative();
+  }
+  if (auto s = doc.find("driving")) {
+    s->allowOnly({"fetch_near_m", "in_the_way_cos", "in_the_way_gap_m", "chase_stop_m"});
+    if (auto x = s->find("fetch_near_m")) p.fetch_near_m = x->asNonNegative();
+    if (auto x = s->find("in_the_way_cos")) {
+      p.in_the_way_cos = x->asDouble();
+      if (p.in_the_way_cos < -1.0 || p.in_the_way_cos > 1.0) x->fail("a cosine in [-1, 1]", x->describe());
+    }
+    if (auto x = s->find("in_the_way_gap_m")) p.in_the_way_gap_m = x->asNonNegative();
+    if (auto x = s->find("chase_stop_m")) p.chase_stop_m = x->asNonNegative();
   }
   {
     const YamlValue s = doc.at("search");
     s.allowOnly({"last_seen_radius_m"});
     p.last_seen_radius_m = s.at("last_seen_radius_m").asPositive();
   }
+  if (auto s = doc.find("tracking")) params::readYaml(*s, p.tracking);
+  IssueCollector issues;
   const YamlValue list = doc.at("transitions");
   if (!list.isSequence() || list.size() == 0) list.fail("a non-empty list of transitions", list.describe());
-  IssueCollector issues;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YamlValue e = list[i];
     e.allowOnly({"from", "to", "trigger", "hold_s", "after_s", "reason"});

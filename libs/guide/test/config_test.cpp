@@ -96,6 +96,52 @@ TEST(GuideParams, StateWithoutAWayOutIsRejected) {
   EXPECT_THAT(errorOf(text), HasSubstr("transition out of state 'search'"));
 }
 
+TEST(GuideParams, BundledDrivingAndTrackingBlocksSayWhatTheCodeSays) {
+  // The numbers that used to be literals in guide_controller.cpp / reengage.cpp are data now;
+  // the bundled file and the built-in defaults must agree (runs did not change with the move).
+  const GuideParams file = defaultGuideParams();
+  const GuideParams code;
+  EXPECT_DOUBLE_EQ(file.fetch_near_m, code.fetch_near_m);
+  EXPECT_DOUBLE_EQ(file.in_the_way_cos, code.in_the_way_cos);
+  EXPECT_DOUBLE_EQ(file.in_the_way_gap_m, code.in_the_way_gap_m);
+  EXPECT_DOUBLE_EQ(file.chase_stop_m, code.chase_stop_m);
+  EXPECT_DOUBLE_EQ(file.side_dead_band_m, code.side_dead_band_m);
+  EXPECT_DOUBLE_EQ(file.goal_ahead_deg, code.goal_ahead_deg);
+  EXPECT_DOUBLE_EQ(file.chord_check_from_m, code.chord_check_from_m);
+  EXPECT_DOUBLE_EQ(file.chord_clearance_m, code.chord_clearance_m);
+  const navigation::PathTrackerParams& f = file.tracking;
+  const navigation::PathTrackerParams& c = code.tracking;
+  EXPECT_DOUBLE_EQ(f.lookahead_m, c.lookahead_m);
+  EXPECT_DOUBLE_EQ(f.turn_gain, c.turn_gain);
+  EXPECT_DOUBLE_EQ(f.turn_in_place_rad, c.turn_in_place_rad);
+  EXPECT_DOUBLE_EQ(f.slow_down_m, c.slow_down_m);
+  EXPECT_DOUBLE_EQ(f.min_speed_fraction, c.min_speed_fraction);
+  EXPECT_EQ(f.progress_window, c.progress_window);
+  EXPECT_DOUBLE_EQ(f.turn_speed_fraction, c.turn_speed_fraction);
+  EXPECT_DOUBLE_EQ(f.approach_speed_per_m, c.approach_speed_per_m);
+  EXPECT_DOUBLE_EQ(f.approach_min_mps, c.approach_min_mps);
+  EXPECT_DOUBLE_EQ(f.stop_within_m, c.stop_within_m);
+  // The guide's profile differs from the navigation robots' (creeps on while turning).
+  EXPECT_GT(c.turn_speed_fraction, navigation::PathTrackerParams{}.turn_speed_fraction);
+}
+
+TEST(GuideParams, DrivingAndTrackingValuesAreReadAndCheckedByKey) {
+  const GuideParams p = parse(edited("  lookahead_m: 0.5\n", "  lookahead_m: 0.8\n"));
+  EXPECT_DOUBLE_EQ(p.tracking.lookahead_m, 0.8);
+  const GuideParams q = parse(edited("  chase_stop_m: 1.2 ", "  chase_stop_m: 2.0 "));
+  EXPECT_DOUBLE_EQ(q.chase_stop_m, 2.0);
+  EXPECT_THAT(errorOf(edited("  turn_gain: 2.5\n", "  turn_gain: -1\n")), HasSubstr("turn_gain"));
+  EXPECT_THAT(errorOf(edited("  turn_gain: 2.5\n", "  turn_gian: 2.5\n")), HasSubstr("turn_gian"));
+  EXPECT_THAT(errorOf(edited("  in_the_way_cos: 0.7 ", "  in_the_way_cos: 1.5 ")), HasSubstr("in_the_way_cos"));
+  EXPECT_THAT(errorOf(edited("  goal_ahead_deg: 30 ", "  goal_ahead_deg: 200 ")), HasSubstr("goal_ahead_deg"));
+  // Both blocks are optional: a file without them keeps the defaults.
+  std::string s = bundled();
+  s.erase(s.find("driving:"), s.find("# First matching transition") - s.find("driving:"));
+  const GuideParams d = parse(s);
+  EXPECT_DOUBLE_EQ(d.tracking.approach_min_mps, GuideParams{}.tracking.approach_min_mps);
+  EXPECT_DOUBLE_EQ(d.fetch_near_m, GuideParams{}.fetch_near_m);
+}
+
 TEST(GuideParams, MissingFileIsAnInputError) { EXPECT_THROW(loadGuideParams("/nonexistent/guide.yaml"), InputError); }
 
 GuideParams tiny() {

@@ -108,8 +108,9 @@ std::vector<Scenario> laasSet(const std::filesystem::path& data) {
   const Vec2 centre = g.centre(g.cellOf(static_cast<int>(best)));
   const std::vector<std::pair<Vec2, Vec2>> pairs{
       {{-7.0, -3.0}, {7.0, 3.0}}, {{-3.0, 7.0}, {3.0, -7.0}}, {{7.0, -5.0}, {-7.0, 5.0}}};
-  const std::vector<std::pair<std::string, std::vector<double>>> windows{{"zara01", {25, 125, 225}},
-                                                                         {"zara02", {40, 160, 280}}};
+  // 2 recordings × 4 windows × 3 jitters × 3 routes × 3 crowd seeds = 216 runs.
+  const std::vector<std::pair<std::string, std::vector<double>>> windows{{"zara01", {25, 125, 175, 225}},
+                                                                         {"zara02", {40, 160, 220, 280}}};
   const RuleSet defaults;
   for (const auto& [file, starts] : windows) {
     const std::vector<Track> all = loadTracksCsv(data / "pedestrians" / (file + ".csv"));
@@ -117,7 +118,7 @@ std::vector<Scenario> laasSet(const std::filesystem::path& data) {
       for (std::size_t j = 0; j < kJitters.size(); ++j) {
         const std::vector<Track> tracks = placedWindow(all, t0, centre, 0.0, kJitters[j]);
         for (std::size_t k = 0; k < pairs.size(); ++k) {
-          for (std::uint64_t crowd_seed : {1u, 2u}) {
+          for (std::uint64_t crowd_seed : {1u, 2u, 3u}) {
             Scenario s = run("eval_laas_" + file + "_" + std::to_string(static_cast<int>(t0)) + "_p" +
                                  std::to_string(k) + "_j" + std::to_string(j) + "_c" + std::to_string(crowd_seed),
                              g, nearestClear(g, st, centre + pairs[k].first, 0.5),

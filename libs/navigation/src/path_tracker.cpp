@@ -39,13 +39,16 @@ RobotCommand PathTracker::command(const RobotState& robot, const Vec2& goal, dou
   }
   progress_ = best;
   const Vec2 target = pointAhead(p, params_.lookahead_m);
+  if (params_.stop_within_m > 0.0 && (target - p).norm() < params_.stop_within_m) return {};
   const double err = wrapAngle(std::atan2(target.y() - p.y(), target.x() - p.x()) - robot.theta_rad);
   RobotCommand cmd;
   cmd.w_rps = params_.turn_gain * err;
   const double to_goal = (goal - p).norm();
+  if (params_.approach_speed_per_m > 0.0)
+    nominal = std::min(nominal, std::max(params_.approach_min_mps, params_.approach_speed_per_m * to_goal));
   cmd.v_mps = nominal * std::max(0.0, std::cos(err)) *
               std::min(1.0, to_goal / params_.slow_down_m + params_.min_speed_fraction);
-  if (std::abs(err) > params_.turn_in_place_rad) cmd.v_mps = 0.0;
+  if (std::abs(err) > params_.turn_in_place_rad) cmd.v_mps = nominal * params_.turn_speed_fraction;
   return cmd;
 }
 

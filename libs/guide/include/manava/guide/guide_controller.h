@@ -13,6 +13,7 @@
 #include "manava/guide/reengage.h"
 #include "manava/guide/state_machine.h"
 #include "manava/navigation/grid_search.h"
+#include "manava/navigation/path_tracker.h"
 #include "manava/navigation/simulator.h"
 #include "manava/navigation/social_planner.h"
 
@@ -43,23 +44,11 @@ struct DeviationRecord {
   Vec2 person_at_reengage_M = Vec2::Zero();
 };
 
-/// Path tracking shared by the guide and the baselines (pure pursuit on a polyline).
-class PathFollower {
- public:
-  void setPath(std::vector<Vec2> path) {
-    path_ = std::move(path);
-    progress_ = 0;
-  }
-  const std::vector<Vec2>& path() const { return path_; }
-  bool finished(const Vec2& p, double tol = 0.25) const { return path_.empty() || (p - path_.back()).norm() < tol; }
-  std::size_t progress() const { return progress_; }
-  /// Command toward the lookahead point at speed `v`.
-  navigation::RobotCommand command(const navigation::RobotState& r, double v);
-
- private:
-  std::vector<Vec2> path_;
-  std::size_t progress_ = 0;
-};
+/// The guide and its baselines drive with the navigation layer's PathTracker, configured by
+/// GuideParams::tracking; `speed_mps` is the speed wanted now, the goal of the slow-down is the
+/// path's end.
+navigation::RobotCommand trackPath(navigation::PathTracker& tracker, const navigation::RobotState& robot,
+                                   double speed_mps);
 
 class GuideController : public navigation::RobotController {
  public:
@@ -97,7 +86,7 @@ class GuideController : public navigation::RobotController {
   std::unique_ptr<navigation::ShortestPlanner> shortest_;  ///< at the robot radius, no wall margin
   std::unique_ptr<navigation::GridSearch> search_;
   std::unique_ptr<StateMachine> sm_;
-  PathFollower follower_;
+  navigation::PathTracker follower_;
   std::size_t fetch_from_ = 0;  ///< path index of the last deviation point
   std::vector<Vec2> route_;
   navigation::PersonState last_seen_;
@@ -127,7 +116,7 @@ class WaitAndMoveController : public navigation::RobotController {
   navigation::RuleSet rules_;
   int person_;
   double behind_m_;
-  PathFollower follower_;
+  navigation::PathTracker follower_;
   bool moving_ = true;
   int stops_ = 0;
   std::vector<double> plan_ms_;
@@ -156,7 +145,7 @@ class FollowPersonController : public navigation::RobotController {
   Vec2 goal_ = Vec2::Zero();
   std::unique_ptr<navigation::SocialPlanner> planner_;
   std::unique_ptr<navigation::ShortestPlanner> shortest_;  ///< at the robot radius, no wall margin
-  PathFollower follower_;
+  navigation::PathTracker follower_;
   bool chasing_ = false;
   double last_plan_ = -1e9;
   Vec2 last_seen_ = Vec2::Zero();

@@ -12,6 +12,7 @@
 
 #include "manava/core/yaml_input.h"
 #include "manava/guide/belief.h"
+#include "manava/navigation/path_tracker.h"
 
 namespace manava::guide {
 
@@ -74,6 +75,29 @@ struct GuideParams {
   double last_seen_radius_m = 0.6;  ///< search: "at the last seen place"
   double with_person_m = 3.5;       ///< goal reached *with* the person: person within this
   double goal_tolerance_m = 0.3;
+  // Driving (guide.yaml `driving:`, optional; these are the defaults).
+  double fetch_near_m = 1.2;       ///< deviating: within this of a visible person, fetch speed already
+  double in_the_way_cos = 0.7;     ///< the guided person is "in the way" within acos(this) ≈ 45.6° ahead …
+  double in_the_way_gap_m = 0.35;  ///< … and nearer than this body gap: the robot stops
+  double chase_stop_m = 1.2;       ///< follow-person baseline: stops this near the person it chases
+  // Deviation geometry (guide.yaml `reengagement:`, optional keys).
+  double side_dead_band_m = 0.3;    ///< |lateral| below this is "on the axis" (the side falls back)
+  double goal_ahead_deg = 30.0;     ///< P_IG within this of the person's heading: "straight ahead"
+  double chord_check_from_m = 1.2;  ///< the first chord is checked for personal space beyond this
+  double chord_clearance_m = 0.9;   ///< … and must keep this from the person at the meeting point
+  /// How the guide tracks its path (guide.yaml `tracking:`, optional): slower than the robots of
+  /// the navigation layer near the end, and it keeps creeping while it turns so the person sees
+  /// it go on.
+  navigation::PathTrackerParams tracking{.lookahead_m = 0.5,
+                                         .turn_gain = 2.5,
+                                         .turn_in_place_rad = deg2rad(60.0),
+                                         .slow_down_m = 0.6,
+                                         .min_speed_fraction = 1.0,
+                                         .progress_window = 60,
+                                         .turn_speed_fraction = 0.1,
+                                         .approach_speed_per_m = 1.0,
+                                         .approach_min_mps = 0.15,
+                                         .stop_within_m = 0.05};
   std::vector<Transition> transitions;
 
   /// Transitions leaving `s`, in file order.

@@ -20,6 +20,14 @@ struct PathTrackerParams {
   double slow_down_m = 0.6;         ///< speed scales down linearly within this distance of the goal
   double min_speed_fraction = 0.2;  ///< ... but not below this share of the nominal speed
   int progress_window = 60;         ///< samples searched ahead for the nearest one (no loop skipping)
+  /// Share of the speed kept beyond turn_in_place_rad (0: turn in place; the guide keeps 0.1 so
+  /// that the person it leads sees it move on).
+  double turn_speed_fraction = 0.0;
+  /// > 0: the speed is also capped at this many m/s per metre left to the goal, but not below
+  /// approach_min_mps (the guide's arrival profile; 0 keeps only the linear slow-down above).
+  double approach_speed_per_m = 0.0;
+  double approach_min_mps = 0.0;
+  double stop_within_m = 0.0;  ///< a lookahead point nearer than this stops the robot (0: never)
 
   template <class Self, class V>
   static void fields(Self& p, V&& v) {
@@ -30,6 +38,10 @@ struct PathTrackerParams {
     v("slow_down_m", p.slow_down_m, positive());
     v("min_speed_fraction", p.min_speed_fraction, fraction());
     v("progress_window", p.progress_window, between(1, 100000));
+    v("turn_speed_fraction", p.turn_speed_fraction, fraction());
+    v("approach_speed_per_m", p.approach_speed_per_m, nonNegative());
+    v("approach_min_mps", p.approach_min_mps, nonNegative());
+    v("stop_within_m", p.stop_within_m, nonNegative());
   }
 };
 
@@ -42,6 +54,10 @@ class PathTracker {
   void clear() { setPath({}); }
   const std::vector<Vec2>& path() const { return path_; }
   std::size_t progress() const { return progress_; }
+  /// No path, or p_M within `tolerance_m` of its last point.
+  bool finished(const Vec2& p_M, double tolerance_m) const {
+    return path_.empty() || (p_M - path_.back()).norm() < tolerance_m;
+  }
 
   /// The command towards the lookahead point at `nominal_mps` (zero without a path); advances
   /// the progress. `goal_M` sets the slow-down.

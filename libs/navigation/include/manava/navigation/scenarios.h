@@ -66,8 +66,8 @@ Scenario withReactivePeople(Scenario s);
 ///  - "open": zara01, zara02, students03 on the 30 m x 20 m open space: 3 files x 6 windows x 4
 ///    pairs x 3 jitters = 216 runs.
 ///  - "laas": zara01 / zara02 clipped to the LAAS map's free space around its widest area plus an
-///    8-walker room-to-room social-force crowd: 2 files x 3 windows x 3 jitters x 3 pairs x 2
-///    crowd seeds = 108 runs.
+///    8-walker room-to-room social-force crowd: 2 files x 4 windows x 3 jitters x 3 pairs x 3
+///    crowd seeds = 216 runs.
 std::vector<Scenario> evaluationScenarios(const std::filesystem::path& shared_data_dir, const std::string& set);
 
 /// A run of one planner on one scenario.
