@@ -227,6 +227,18 @@ TEST(AffordanceFacts, FactsMatchTheDirectQueriesAndIndependentChecks) {
               total);
   // Writing the same groups again changes nothing; a moved object closes facts that stopped holding.
   EXPECT_EQ(writeFacts(f.store, affordanceFacts(e, *f.db, params, *f.ev, req), 1.0), 0);
+  situation::FactKey take{situation::kRobotOwner, "pr2", "canTake", "bottle", ""};
+  ASSERT_NE(f.store.find(take), nullptr);
+  world::Scene moved = f.scene;
+  moved.setEntityPose(*moved.findEntity("bottle"), makePose(Vec3(1.3, -1.3, 0.125)));  // on the floor, far off
+  perspective::PerspectiveEngine me(moved);
+  me.computeAll();
+  TaskEvaluator mev(me);
+  EXPECT_GT(writeFacts(f.store, affordanceFacts(me, *f.db, params, mev, req), 2.0), 0);
+  EXPECT_EQ(f.store.find(take), nullptr);
+  bool closed = false;
+  for (const auto& h : f.store.history()) closed |= h.key == take && h.until == 2.0;
+  EXPECT_TRUE(closed);
 }
 
 // Take from another agent's hand: human2 holds the bottle out over the table in its right hand;
