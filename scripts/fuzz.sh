@@ -4,10 +4,14 @@
 # (fuzz/corpus/<target>). New inputs go to build-asan/fuzz-corpus/<target> (not committed);
 # crashes, leaks and timeouts to build-asan/fuzz-findings/<target>/ and make the script fail.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
+#        scripts/fuzz.sh replay [TARGET...]   runs every committed corpus file once (no fuzzing:
+#        the CI check that no seed or recorded finding crashes, leaks or takes over 10 s again)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
+mode=fuzz
+if [ "$seconds" = "replay" ]; then mode=replay; fi
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(fuzz_scene_yaml fuzz_urdf fuzz_mesh fuzz_world_stream fuzz_map fuzz_tracks_csv fuzz_params)
@@ -19,6 +23,19 @@ cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 status=0
+if [ "$mode" = "replay" ]; then
+  for t in "${targets[@]}"; do
+    files=("$root/fuzz/corpus/$t"/*)
+    start=$(date +%s)
+    if ! "$build/bin/$t" -timeout=10 -rss_limit_mb=2048 "${files[@]}" >"$build/replay-$t.log" 2>&1; then
+      echo "fuzz replay: $t FAILED (see $build/replay-$t.log)"
+      tail -n 30 "$build/replay-$t.log"
+      status=1
+    fi
+    echo "fuzz replay: $t, ${#files[@]} inputs, $(( $(date +%s) - start )) s"
+  done
+  exit $status
+fi
 for t in "${targets[@]}"; do
   work="$build/fuzz-corpus/$t"
   findings="$build/fuzz-findings/$t"

@@ -4,7 +4,7 @@ file(GLOB MANAVA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 # Subcommands of a layer that is not built (MANAVA_SKIP_LAYERS) are left out with it.
 set(MANAVA_CLI_FILES_perspective cmd_perspective.cpp cmd_bench_perspective.cpp cmd_demo_perspective.cpp)
 set(MANAVA_CLI_FILES_situation cmd_facts.cpp cmd_bench_situation.cpp cmd_demo_situation.cpp)
-set(MANAVA_CLI_FILES_navigation cmd_navigate.cpp cmd_bench_navigation.cpp cmd_demo_navigation.cpp)
+set(MANAVA_CLI_FILES_navigation cmd_navigate.cpp cmd_bench_navigation.cpp cmd_demo_navigation.cpp cmd_map.cpp)
 set(MANAVA_CLI_FILES_guide cmd_guide.cpp cmd_bench_guide.cpp cmd_demo_guide.cpp)
 set(MANAVA_CLI_FILES_affordance cmd_affordances.cpp cmd_grasps.cpp cmd_bench_affordance.cpp)
 set(MANAVA_CLI_FILES_manipulation cmd_plan.cpp cmd_bench_plan.cpp cmd_demo_plan.cpp)

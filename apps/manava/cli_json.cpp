@@ -46,6 +46,16 @@ void stripTimings(nlohmann::json& j) {
   }
 }
 
+std::string finishJsonDocument(nlohmann::json body, const std::string& schema_name, bool no_timings) {
+  nlohmann::json doc = jsonDocument(schema_name);
+  // The header wins over a body key of the same name.
+  for (auto it = body.begin(); it != body.end(); ++it)
+    if (!doc.contains(it.key())) doc[it.key()] = std::move(it.value());
+  tidyNumbers(doc);
+  if (no_timings) stripTimings(doc);
+  return doc.dump(2);
+}
+
 void addNoTimingsFlag(CLI::App& sub, bool& flag) {
   sub.add_flag("--no-timings", flag,
                "leave measured durations (ms, *_ms, timing) out of the JSON: runs compare byte for byte");

@@ -21,6 +21,11 @@ void tidyNumbers(nlohmann::json& j, int decimals = 9);
 /// in "_s").
 void stripTimings(nlohmann::json& j);
 
+/// The whole convention in one call, for commands whose document is built elsewhere: `body`
+/// under the header of `schema_name`, numbers tidied, timings stripped when `no_timings`;
+/// returns the text to print (indented by 2).
+std::string finishJsonDocument(nlohmann::json body, const std::string& schema_name, bool no_timings);
+
 /// Adds `--no-timings` to `sub`: leave measured durations out so runs compare byte for byte.
 void addNoTimingsFlag(CLI::App& sub, bool& flag);
 

@@ -1,5 +1,6 @@
 // `manava bench navigation [--json]`: every planner on the scripted suite and the real-track replays.
 #include <cstdio>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -9,6 +10,7 @@
 #include "manava/navigation/eval_stats.h"
 #include "manava/navigation/scenarios.h"
 #include "metric_json.h"
+#include "progress_bar.h"
 
 namespace {
 /// `--eval SET`: every planner on an issue-16 evaluation set (yielding people); medians and 95 %
@@ -39,6 +41,7 @@ int runEvaluation(const std::string& set, int limit, const std::vector<manava::n
   std::map<std::string, Series> series;
   int done = 0;
   const int total = static_cast<int>(suite.size() * kinds.size());
+  manava::cli::ProgressBar bar("bench navigation --eval " + set);
   for (const Scenario& s : suite) {
     for (PlannerKind k : kinds) {
       const ScenarioRun r = runScenario(s, k, rules, 1);
@@ -56,10 +59,10 @@ int runEvaluation(const std::string& set, int limit, const std::vector<manava::n
       nlohmann::json run{{"planner", toString(k)}, {"scenario", s.name}};
       for (const auto& [name, v] : metricFields(m)) run["metrics"][name] = manava::cli::metricJson(v);
       if (json) j["runs"].push_back(std::move(run));
-      if (++done % 25 == 0)
-        std::fprintf(stderr, "bench navigation --eval %s: %d / %d runs\n", set.c_str(), done, total);
+      bar.update(static_cast<double>(++done) / total, s.name);
     }
   }
+  bar.finish();
   const auto est = [](const Estimate& e) {
     return nlohmann::json{{"value", e.value}, {"ci95", {e.lo, e.hi}}, {"n", e.n}};
   };
@@ -143,6 +146,10 @@ MANAVA_BENCH_TARGET(
         if (!*json)
           std::printf("%-26s %-9s %4s %4s %7s %6s %6s %6s %5s %6s %7s %5s\n", "scenario", "planner", "ok", "coll",
                       "len_m", "ratio", "pers_s", "passOK", "pass", "disc", "plan_ms", "repl");
+        // With --json nothing is printed until the end: a bar on stderr (a terminal only) shows the runs.
+        manava::cli::ProgressBar bar("bench navigation");
+        int done = 0;
+        const double total = static_cast<double>(suite.size() * std::size(kinds));
         for (const Scenario& s : suite) {
           const std::string set = s.name.rfind("ucyx_", 0) == 0                                   ? "replay_extended"
                                   : s.name.rfind("ucy_", 0) == 0 || s.name.rfind("laas_", 0) == 0 ? "replay"
@@ -163,6 +170,8 @@ MANAVA_BENCH_TARGET(
             nlohmann::json run{{"planner", toString(k)}, {"scenario", s.name}, {"set", set}};
             for (const auto& [name, v] : metricFields(m)) run["metrics"][name] = manava::cli::metricJson(v);
             j["runs"].push_back(run);
+            ++done;
+            if (*json) bar.update(done / total, s.name);
             if (!*json) {
               std::printf("%-26s %-9s %4d %4d %7.2f %6.3f %6.1f %6d %5d %6.1f %7.2f %5d\n", s.name.c_str(), toString(k),
                           m.success, m.collisions, m.path_length_m, m.path_ratio.value_or(0.0),
@@ -171,6 +180,7 @@ MANAVA_BENCH_TARGET(
             }
           }
         }
+        bar.finish();
         for (const auto& [planner, sets] : totals) {
           for (const auto& [set, v] : sets) j["totals"][planner][set] = v;
         }

@@ -2,9 +2,11 @@
 // [--controller guide|wait_and_move|follow_person] [--svg OUT.svg] [--json]`: one guided tour in
 // the simulator; prints the state timeline and metrics, or the full JSON (docs/guide.md).
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli_checks.h"
+#include "cli_json.h"
 #include "command.h"
 #include "manava/core/error.h"
 #include "manava/core/file_checks.h"
@@ -31,6 +33,7 @@ Runner setupGuide(CLI::App& sub) {
     std::string map, from, to, person, svg, controller = "guide", params;
     std::uint64_t seed = 1;
     bool json = false;
+    bool no_timings = false;
     bool stochastic = false;
     double max_time = 150.0;
   };
@@ -50,7 +53,8 @@ Runner setupGuide(CLI::App& sub) {
       ->check(finiteAbove(0.0, 3600.0))
       ->capture_default_str();
   sub.add_option("--svg", o->svg, "write an SVG of the run");
-  sub.add_flag("--json", o->json, "print the full run as JSON");
+  sub.add_flag("--json", o->json, "print the full run as JSON (schema manava.guide/1, docs/cli.md)");
+  addNoTimingsFlag(sub, o->no_timings);
   return [o]() {
     if (!o->svg.empty()) checkOutputFile(o->svg, "--svg");
     const auto kind = guide::controllerKindFromString(o->controller);
@@ -77,7 +81,8 @@ Runner setupGuide(CLI::App& sub) {
     const guide::GuideRun run = guide::runGuide(sc, *kind, o->seed, params, rules);
     if (!o->svg.empty()) writeFileAtomic(o->svg, guide::guideRunSvg(run, sc.map));
     if (o->json) {
-      std::printf("%s\n", guide::guideRunJson(run).c_str());
+      std::printf("%s\n",
+                  finishJsonDocument(nlohmann::json::parse(guide::guideRunJson(run)), "guide", o->no_timings).c_str());
       return 0;
     }
     std::printf("%s guiding '%s' on %s (seed %llu)\n", guide::toString(run.kind), o->person.c_str(), o->map.c_str(),

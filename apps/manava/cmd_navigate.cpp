@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_checks.h"
+#include "cli_json.h"
 #include "command.h"
 #include "manava/core/error.h"
 #include "manava/core/file_checks.h"
@@ -51,6 +52,7 @@ MANAVA_COMMAND(
         std::string map, from, to, humans, planner = "social", svg, rules, params, offset = "0,0", people = "replay";
         double rotation_deg = 0.0, time_offset = 0.0, max_time = 90.0;
         bool json = false;
+        bool no_timings = false;
         std::uint64_t seed = 1;
       };
       auto o = std::make_shared<Opts>();
@@ -78,7 +80,8 @@ MANAVA_COMMAND(
           ->check(manava::cli::finiteAbove(0.0, 3600.0))
           ->capture_default_str();
       sub.add_option("--seed", o->seed, "random seed")->check(manava::cli::seedValue())->capture_default_str();
-      sub.add_flag("--json", o->json, "print JSON");
+      sub.add_flag("--json", o->json, "print JSON (schema manava.navigate/1, docs/cli.md)");
+      manava::cli::addNoTimingsFlag(sub, o->no_timings);
       return [o] {
         using namespace manava::navigation;
         if (!o->svg.empty()) manava::checkOutputFile(o->svg, "--svg");
@@ -171,7 +174,7 @@ MANAVA_COMMAND(
                                  {"distance_m", e.distance_m}});
         }
         if (o->json) {
-          std::printf("%s\n", j.dump(2).c_str());
+          std::printf("%s\n", manava::cli::finishJsonDocument(std::move(j), "navigate", o->no_timings).c_str());
         } else {
           std::printf(
               "planner %s: %s in %.1f s, path %.2f m (shortest %.2f m), collisions %d (+%d at a person's appearance), "

@@ -8,6 +8,7 @@
 #include <map>
 #include <tuple>
 
+#include "cli_json.h"
 #include "command.h"
 #include "manava/core/deadline.h"
 #include "manava/core/file_checks.h"
@@ -47,7 +48,7 @@ perspective::SceneChange changeOf(const world::Scene& scene, const world::WorldF
 
 /// Replays `stream` through update(): per frame what changed and the least efforts gained
 /// (lower effort now) and lost (higher), with the update time.
-int replayStream(world::Scene& scene, const std::string& stream, bool json) {
+int replayStream(world::Scene& scene, const std::string& stream, bool json, bool no_timings) {
   const std::vector<world::WorldFrame> frames = world::loadWorldStream(stream);
   perspective::PerspectiveEngine engine(scene);
   engine.computeAll();
@@ -104,7 +105,7 @@ int replayStream(world::Scene& scene, const std::string& stream, bool json) {
     out["frames"].push_back(std::move(jf));
     before = after;
   }
-  if (json) std::printf("%s\n", out.dump(2).c_str());
+  if (json) std::printf("%s\n", finishJsonDocument(std::move(out), "perspective-stream", no_timings).c_str());
   return 0;
 }
 
@@ -112,6 +113,7 @@ Runner setupPerspective(CLI::App& sub) {
   auto file = std::make_shared<std::string>();
   auto agent = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
+  auto no_timings = std::make_shared<bool>(false);
   auto export_dir = std::make_shared<std::string>();
   auto stream = std::make_shared<std::string>();
   auto params_file = std::make_shared<std::string>();
@@ -121,13 +123,14 @@ Runner setupPerspective(CLI::App& sub) {
                  "replay a world-state stream (JSON Lines) through the incremental update: per frame the least "
                  "efforts gained / lost and the update time");
   sub.add_option("--agent", *agent, "only this agent id");
-  sub.add_flag("--json", *json, "JSON output (stable keys, docs/perspective.md)");
+  sub.add_flag("--json", *json, "JSON output (schema manava.perspective/1; keys: docs/perspective.md)");
+  addNoTimingsFlag(sub, *no_timings);
   sub.add_option("--export", *export_dir, "write the Mightability Maps as PLY point clouds into DIR");
   return [=]() {
     if (!export_dir->empty()) checkOutputDir(*export_dir, "--export");
     if (!stream->empty()) {
       world::Scene scene = world::loadScene(*file);
-      return replayStream(scene, *stream, *json);
+      return replayStream(scene, *stream, *json, *no_timings);
     }
     const world::Scene scene = world::loadScene(*file);
     perspective::ReportRequest req;
@@ -144,7 +147,7 @@ Runner setupPerspective(CLI::App& sub) {
     j["params"] = params::toJson(engine.params());
     if (!export_dir->empty()) perspective::exportPly(engine, *export_dir, req.agent);
     if (*json) {
-      std::printf("%s\n", j.dump(2).c_str());
+      std::printf("%s\n", finishJsonDocument(j, "perspective", *no_timings).c_str());
       return 0;
     }
     std::printf("%s: grid %d x %d x %d (%zu cells), %.1f ms grid, %.1f ms maps\n", scene.name.c_str(),

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "command.h"
@@ -74,6 +75,47 @@ int reportInputError(const InputError& e, bool json) {
   return kExitBadInput;
 }
 
+/// One example per subcommand, shown at the end of its --help (docs/cli.md, "Help"). Kept here, in
+/// one table, so that every command has one; a command file may set its own "Example:" footer.
+const std::map<std::string, std::string>& helpExamples() {
+  static const std::map<std::string, std::string> examples = {
+      {"demo", "demo --out build/demo"},
+      {"scene", "scene check data/scenes/table-two-humans-pr2.yaml"},
+      {"perspective", "perspective data/scenes/table-two-humans-pr2.yaml --agent human1 --json"},
+      {"affordances",
+       "affordances data/scenes/table-two-humans-pr2.yaml --task give --performer pr2 --target human1 --object tape"},
+      {"grasps", "grasps data/scenes/table-two-humans-pr2.yaml --object bottle --hand pr2"},
+      {"facts", "facts data/scenes/table-two-humans-pr2.yaml --json"},
+      {"plan", "plan data/scenes/table-two-humans-pr2.yaml --task give --object tape --performer pr2 --target human1"},
+      {"map", "map info data/maps/corridor_door_hall.yaml"},
+      {"navigate",
+       "navigate data/maps/corridor_door_hall.yaml --from 1,1 --to 5,5 --planner social --svg build/run.svg"},
+      {"guide", "guide data/guide/hall/map.yaml --from 2,4 --to 26,4 --person leave_for_good --json --no-timings"},
+      {"view", "view data/scenes/table-two-humans-pr2.yaml"},
+      {"bench", "bench perspective --repeats 3 --json"},
+      {"bench affordance", "bench affordance --repeats 3 --no-grasps"},
+      {"bench guide", "bench guide --seeds 2 --json"},
+      {"bench navigation", "bench navigation --pairs 1 --json"},
+      {"bench perspective", "bench perspective --repeats 3 --no-scaling"},
+      {"bench plan", "bench plan --seeds 2 --json"},
+      {"bench situation", "bench situation --seconds 10 --json"},
+  };
+  return examples;
+}
+
+/// Puts each subcommand's example in front of its footer (CLI11 copies the parent's footer down).
+void addHelpExamples(CLI::App& app, const std::string& path) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    const std::string here = path.empty() ? sub->get_name() : path + " " + sub->get_name();
+    const auto it = helpExamples().find(here);
+    if (it != helpExamples().end() && sub->get_footer().find("Example:") == std::string::npos) {
+      const std::string rest = sub->get_footer();
+      sub->footer("Example: manava " + it->second + (rest.empty() ? "" : "\n\n" + rest));
+    }
+    addHelpExamples(*sub, here);
+  }
+}
+
 }  // namespace
 }  // namespace manava::cli
 
@@ -94,6 +136,7 @@ int main(int argc, char** argv) {
     Runner run = spec.setup(*sub);
     sub->callback([run, &chosen] { chosen = run; });
   }
+  addHelpExamples(app, "");
 
   // `manava help [SUBCOMMAND...]` is `manava [SUBCOMMAND...] --help`.
   std::vector<char*> args(argv, argv + argc);

@@ -5,7 +5,11 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "manava/core/file_io.h"
 #include "manava_build_paths.h"
@@ -42,6 +46,32 @@ TEST(Cli, VersionAndHelp) {
   const CliRun h = run("scene --help");
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.out.find("check"), std::string::npos);
+}
+
+// Every subcommand's --help, nested ones included, shows an example of that subcommand
+// (docs/cli.md, "Help"): the tree is walked from `manava --help`.
+TEST(Cli, EveryHelpShowsAnExample) {
+  std::vector<std::string> todo{""};
+  int checked = 0;
+  while (!todo.empty()) {
+    const std::string path = todo.back();
+    todo.pop_back();
+    const CliRun h = run(path + " --help");
+    ASSERT_EQ(h.code, 0) << path << "\n" << h.out;
+    if (!path.empty()) {
+      EXPECT_NE(h.out.find("Example: manava " + path + " "), std::string::npos) << "manava " << path << " --help:\n"
+                                                                                << h.out;
+      ++checked;
+    }
+    const auto section = h.out.find("\nSubcommands:\n");
+    if (section == std::string::npos) continue;
+    std::istringstream lines(h.out.substr(section + 14));
+    for (std::string line; std::getline(lines, line) && line.rfind("  ", 0) == 0;) {
+      const std::string name = line.substr(2, line.find(' ', 2) - 2);
+      todo.push_back(path.empty() ? name : path + " " + name);
+    }
+  }
+  EXPECT_GE(checked, 4);
 }
 
 TEST(Cli, SceneCheckGoodAndBad) {
@@ -127,6 +157,8 @@ namespace {
 #define MANAVA_REQUIRE_COMMAND(name) \
   if (run(std::string(name) + " --help").code != 0) GTEST_SKIP() << "this build has no '" name "' command"
 
+bool commandAvailable(const std::string& name) { return run(name + " --help").code == 0; }
+
 TEST(Cli, PerspectiveJsonHasTheDocumentedKeys) {
   MANAVA_REQUIRE_COMMAND("perspective");
   const CliRun r = run("perspective --json " + kScenes + "s7-fig4.13-two-humans-pr2-tapes.yaml");
@@ -194,6 +226,81 @@ TEST(Cli, GuideLeaveForGoodEndsInABreak) {
   for (const char* k : {"goal_reached", "unnecessary_deviations", "deviations", "time_to_reengage_s", "total_time_s"})
     EXPECT_TRUE(j["metrics"].contains(k)) << k;
   EXPECT_FALSE(j["metrics"]["goal_reached"].get<bool>());
+}
+
+// `map info` on the bundled map, re-checked against the PGM itself (pixels thresholded here as the
+// map_server rule says) and the endpoint check of `navigate` for every suggested pair.
+TEST(Cli, MapInfoCountsCellsAndSuggestsUsablePairs) {
+  MANAVA_REQUIRE_COMMAND("navigate");
+  const std::string map = std::string(MANAVA_DATA_DIR) + "/maps/corridor_door_hall.yaml";
+  const CliRun r = run("map info " + map + " --json");
+  ASSERT_EQ(r.code, 0) << r.out.substr(0, 400);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "manava.map-info/1");
+  EXPECT_EQ(j["resolution_m"].get<double>(), 0.05);
+
+  // The image: P5, one comment line, width height, maxval 255; occupancy p = (255 - v) / 255.
+  std::ifstream pgm(std::string(MANAVA_DATA_DIR) + "/maps/corridor_door_hall.pgm", std::ios::binary);
+  std::string magic, comment;
+  int w = 0, h = 0, maxval = 0;
+  pgm >> magic >> std::ws;
+  while (pgm.peek() == '#') std::getline(pgm, comment);
+  pgm >> w >> h >> maxval;
+  pgm.get();
+  ASSERT_EQ(magic, "P5");
+  ASSERT_EQ(maxval, 255);
+  long long free = 0, occupied = 0, unknown = 0;
+  for (int i = 0; i < w * h; ++i) {
+    const double p = (255.0 - static_cast<unsigned char>(pgm.get())) / 255.0;
+    (p > 0.65 ? occupied : p < 0.196 ? free : unknown)++;
+  }
+  ASSERT_TRUE(pgm.good());
+  EXPECT_EQ(j["size_cells"]["width"].get<int>(), w);
+  EXPECT_EQ(j["size_cells"]["height"].get<int>(), h);
+  EXPECT_EQ(j["cell_counts"]["free"].get<long long>(), free);
+  EXPECT_EQ(j["cell_counts"]["occupied"].get<long long>(), occupied);
+  EXPECT_EQ(j["cell_counts"]["unknown"].get<long long>(), unknown);
+  EXPECT_NEAR(j["free_area_m2"].get<double>(), free * 0.0025, 1e-6);
+  EXPECT_LE(j["largest_free_region"]["cell_count"].get<long long>(), free);
+  EXPECT_EQ(j["bounds_m"]["max"][0].get<double>(), w * 0.05);
+
+  // Each pair passes navigate's own endpoint check (free, known, one region): with a 0.1 s budget
+  // the run then ends "not reached" (1), never "invalid start/goal" (2).
+  ASSERT_GE(j["suggested_pairs"].size(), 1u);
+  for (const auto& p : j["suggested_pairs"]) {
+    const auto pt = [](const nlohmann::json& v) { return v[0].dump() + "," + v[1].dump(); };
+    const CliRun n =
+        run("navigate " + map + " --from " + pt(p["from_m"]) + " --to " + pt(p["to_m"]) + " --max-time 0.1");
+    EXPECT_EQ(n.code, 1) << n.out;
+    EXPECT_GE(p["step_count"].get<int>(), 100) << "pairs should be far apart";
+  }
+  EXPECT_EQ(run("map info " + map + " --clearance -1").code, 2);
+  EXPECT_EQ(run("map info /no/such/map.yaml").code, 2);
+}
+
+// `--no-timings`: two runs with one seed print the same bytes (docs/cli.md, "JSON documents").
+TEST(Cli, NoTimingsRunsAreByteIdentical) {
+  std::vector<std::string> commands;
+  if (commandAvailable("navigate"))
+    commands.push_back("navigate " + std::string(MANAVA_DATA_DIR) +
+                       "/maps/corridor_door_hall.yaml --from 1,1 --to 5,5");
+  if (commandAvailable("guide"))
+    commands.push_back("guide " + std::string(MANAVA_DATA_DIR) +
+                       "/guide/hall/map.yaml --from 2,4 --to 26,4 --person leave_for_good");
+  if (commandAvailable("perspective")) commands.push_back("perspective " + kScenes + "table-two-humans-pr2.yaml");
+  if (commands.empty()) GTEST_SKIP() << "no navigate, guide or perspective in this build";
+  for (const std::string& c : commands) {
+    const std::string cmd = std::string(MANAVA_EXE) + " " + c + " --json --no-timings";
+    const auto a = manava::testing::runCommand(cmd);
+    const auto b = manava::testing::runCommand(cmd);
+    ASSERT_EQ(a.code, 0) << c;
+    EXPECT_EQ(a.out, b.out) << c;
+    const auto j = nlohmann::json::parse(a.out);
+    EXPECT_EQ(j["manava_version"].get<std::string>().rfind("0.", 0), 0u) << c;
+    EXPECT_EQ(j["schema"].get<std::string>().rfind("manava.", 0), 0u) << c;
+    EXPECT_EQ(a.out.find("_ms\""), std::string::npos) << c << ": a timing is left";
+    EXPECT_EQ(a.out.find("-0.0,"), std::string::npos) << c;
+  }
 }
 
 TEST(Cli, GuideRejectsAnUnknownBehaviour) {

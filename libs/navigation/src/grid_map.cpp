@@ -138,6 +138,12 @@ OccupancyGrid loadRosMap(const std::filesystem::path& yaml_path) {
     issues.add(doc.at("occupied_thresh").issue("a number in (0, 1]", doc.at("occupied_thresh").describe()));
   if (fre < 0.0 || fre >= occ)
     issues.add(doc.at("free_thresh").issue("a number in [0, occupied_thresh)", doc.at("free_thresh").describe()));
+  // A millimetre to ten metres per cell: beyond that the number is a unit or typing error (and a
+  // tiny resolution makes every metric radius millions of cells).
+  if (res < 1e-3 || res > 10.0)
+    issues.add(doc.at("resolution").issue("a cell size in [0.001, 10] m", doc.at("resolution").describe()));
+  if (!std::isfinite(origin[0]) || !std::isfinite(origin[1]) || std::abs(origin[0]) > 1e6 || std::abs(origin[1]) > 1e6)
+    issues.add(doc.at("origin").issue("an origin within 1000 km of the map frame", doc.at("origin").describe()));
   if (std::abs(origin[2]) > 1e-9)
     issues.add(
         doc.at("origin").issue("an origin yaw of 0 (rotated maps are not supported)", std::to_string(origin[2])));

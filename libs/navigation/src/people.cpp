@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -67,6 +68,12 @@ std::vector<Track> loadTracksCsv(const std::filesystem::path& path) {
       ++k;
     }
     if (k != 5) fail("5 comma-separated columns", std::to_string(k));
+    // A fuzz finding: a ped_id such as 1e300 overflowed the int cast (undefined behaviour).
+    if (!(v[2] >= 0.0 && v[2] <= 1e9 && v[2] == std::floor(v[2]))) {
+      char got[32];
+      std::snprintf(got, sizeof got, "%g", v[2]);
+      fail("an integer ped_id in [0, 1000000000] in column 3", got);
+    }
     Track& tr = by_id[static_cast<int>(v[2])];
     tr.id = static_cast<int>(v[2]);
     if (!tr.t_s.empty() && v[1] <= tr.t_s.back()) fail("time_s increasing per ped_id", std::to_string(v[1]));

@@ -85,7 +85,7 @@ double stretchedReach(const KinematicModel& model, const Arm& arm) {
   // Work bound, in joint transforms: a 7-joint arm needs about 0.2 million for the full search;
   // a pathological URDF arm of thousands of links stops early with the best stretch found so far
   // (deterministic, since the bound counts work, not time).
-  constexpr std::size_t kMaxTransforms = 4'000'000;
+  constexpr std::size_t kMaxTransforms = 1'000'000;
   std::size_t transforms = 0;
   auto distance = [&](const Eigen::VectorXd& q) {
     transforms += chain.size();

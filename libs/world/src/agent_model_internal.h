@@ -16,7 +16,7 @@ std::optional<std::vector<int>> movableJointsBetween(const KinematicModel& model
 /// neutral). Coordinate search from the neutral pose and a few seeded starts; for serial arms the
 /// maximum is the fully stretched arm, which the search finds exactly when the stretch lies
 /// inside the limits. Only the shoulder->hand chain is evaluated, and the search stops after a
-/// fixed amount of work (a few million joint transforms), so a URDF arm of thousands of links
+/// fixed amount of work (a million joint transforms), so a URDF arm of thousands of links
 /// loads in bounded time with the best stretch found by then.
 double stretchedReach(const KinematicModel& model, const Arm& arm);
 

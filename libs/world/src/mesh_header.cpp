@@ -68,9 +68,13 @@ std::optional<std::string> checkPly(std::istream& in, std::uint64_t file_bytes) 
       e.count = *n;
       elements.push_back(e);
     } else if (key == "property" && !elements.empty()) {
-      std::string type;
+      std::string type, item_type;
       words >> type;
-      if (type == "list") words >> type;  // the count's type: a list takes at least its count
+      if (type == "list") words >> type >> item_type;  // a list takes at least its count
+      // A fuzz finding: an unknown type name (a mutated "int") kept Assimp's reader looping.
+      if (plyScalarBytes(type) == 0) return "property type '" + type + "' (PLY knows char ... double)";
+      if (!item_type.empty() && plyScalarBytes(item_type) == 0)
+        return "property type '" + item_type + "' (PLY knows char ... double)";
       PlyElement& e = elements.back();
       ++e.properties;
       // ASCII: at least one character per value; binary: the scalar's (or list count's) size.
