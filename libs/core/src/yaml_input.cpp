@@ -1,8 +1,12 @@
 #include "manava/core/yaml_input.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <sstream>
 
 #include "manava/core/file_io.h"
 
@@ -286,21 +290,46 @@ class DocumentChecker {
 
 }  // namespace
 
+namespace {
+
+/// Only notes where each document starts. The documents are counted with the event parser, up to
+/// two, because yaml-cpp 0.7's LoadAll never returns on some malformed streams (a lone ",": its
+/// parser reports an empty document forever, jbeder/yaml-cpp#1040; a fuzz finding of issue 10).
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
 YamlValue parseYamlString(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
   checkFlowDepth(text, name);
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts docs;
+    int count = 0;
+    while (count < 2 && parser.HandleNextDocument(docs)) ++count;
+    if (count > 1) {
+      const YAML::Mark m = docs.starts.size() > 1 ? docs.starts[1] : YAML::Mark::null_mark();
+      refuseDocument(name, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, "one YAML document",
+                     "2 documents (separated by '---')");
+    }
+    if (count == 1) root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(InputIssue{{name, e.mark.line + 1, e.mark.column + 1}, "", "valid YAML", e.msg});
   }
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    refuseDocument(name, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, "one YAML document",
-                   std::to_string(docs.size()) + " documents (separated by '---')");
-  }
-  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
   DocumentChecker(name).check(root, 0);
   return YamlValue(root, "", file);
 }
