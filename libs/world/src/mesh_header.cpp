@@ -100,7 +100,8 @@ std::optional<std::string> checkPly(std::istream& in, std::uint64_t file_bytes) 
       return std::nullopt;
     }
   }
-  return std::nullopt;  // no end_header: Assimp refuses it
+  // A fuzz finding: Assimp kept seeking through a PLY whose header never ends.
+  return std::string("a PLY header without 'end_header'");
 }
 
 std::optional<std::string> checkOff(std::istream& in, std::uint64_t file_bytes) {
