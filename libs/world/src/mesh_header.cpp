@@ -60,6 +60,12 @@ std::optional<std::string> checkPly(std::istream& in, std::uint64_t file_bytes) 
       PlyElement e;
       std::string count;
       words >> e.name >> count;
+      // Assimp reads the leading digits and ignores what follows ("400000000<garbage>", a fuzz
+      // finding that allocated gigabytes), so the check reads them the same way.
+      count =
+          count.substr(0, static_cast<std::size_t>(std::find_if(count.begin(), count.end(),
+                                                                [](unsigned char c) { return std::isdigit(c) == 0; }) -
+                                                   count.begin()));
       const auto n = parseCount(count);
       if (!n) {
         if (allDigits(count)) return "element '" + e.name + "' declaring " + count + " instances";
