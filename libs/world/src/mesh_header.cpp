@@ -60,6 +60,12 @@ std::optional<std::string> checkPly(std::istream& in, std::uint64_t file_bytes) 
       PlyElement e;
       std::string count;
       words >> e.name >> count;
+      // Assimp reads the leading digits and ignores what follows ("400000000<garbage>", a fuzz
+      // finding that allocated gigabytes), so the check reads them the same way.
+      count =
+          count.substr(0, static_cast<std::size_t>(std::find_if(count.begin(), count.end(),
+                                                                [](unsigned char c) { return std::isdigit(c) == 0; }) -
+                                                   count.begin()));
       const auto n = parseCount(count);
       if (!n) {
         if (allDigits(count)) return "element '" + e.name + "' declaring " + count + " instances";
@@ -68,9 +74,13 @@ std::optional<std::string> checkPly(std::istream& in, std::uint64_t file_bytes) 
       e.count = *n;
       elements.push_back(e);
     } else if (key == "property" && !elements.empty()) {
-      std::string type;
+      std::string type, item_type;
       words >> type;
-      if (type == "list") words >> type;  // the count's type: a list takes at least its count
+      if (type == "list") words >> type >> item_type;  // a list takes at least its count
+      // A fuzz finding: an unknown type name (a mutated "int") kept Assimp's reader looping.
+      if (plyScalarBytes(type) == 0) return "property type '" + type + "' (PLY knows char ... double)";
+      if (!item_type.empty() && plyScalarBytes(item_type) == 0)
+        return "property type '" + item_type + "' (PLY knows char ... double)";
       PlyElement& e = elements.back();
       ++e.properties;
       // ASCII: at least one character per value; binary: the scalar's (or list count's) size.
@@ -96,7 +106,8 @@ std::optional<std::string> checkPly(std::istream& in, std::uint64_t file_bytes) 
       return std::nullopt;
     }
   }
-  return std::nullopt;  // no end_header: Assimp refuses it
+  // A fuzz finding: Assimp kept seeking through a PLY whose header never ends.
+  return std::string("a PLY header without 'end_header'");
 }
 
 std::optional<std::string> checkOff(std::istream& in, std::uint64_t file_bytes) {
