@@ -10,12 +10,12 @@ ik:
   iterations: 80             # solver iterations per attempt
   solver: lma                # lma: KDL ChainIkSolverPos_LMA; nr-jl: ChainIkSolverPos_NR_JL (docs/manipulation.md "IK")
   tolerance: 0.002           # position error accepted (m); orientation error < tolerance rad
-  budget_ms: 100              # safety cap per IK query; the attempt count is the real limit (a cut by time is not reproducible)
+  budget_ms: 1000             # safety cap per IK query; the attempt count is the real limit (a cut by time is not reproducible)
 motion:
   approach: 0.10             # pre-grasp and retreat offset along the approach axis (original 0.10 m)
   lift: 0.15                 # lift height after grasping (original 0.15 m)
   planner_iterations: 3000   # OMPL RRTConnect iterations per segment: the reproducible limit
-  planner_ms: 1000           # safety cap per segment (original 60 s); a cut by time is not reproducible
+  planner_ms: 3000           # safety cap per segment (original 60 s); a cut by time is not reproducible
   range: 0.6                 # RRTConnect step (rad)
   check_step: 0.02           # joint-space resolution of motion checks (rad)
   output_step: 0.05          # waypoint spacing of the returned trajectories (rad)

@@ -5,16 +5,17 @@ manava_library(perspective
   PUBLIC_DEPS manava::world manava::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)
 
+# These tests call fmt themselves; perspective links it privately (matters with BUILD_SHARED_LIBS).
 manava_test(perspective_test
   SOURCES test/grid_test.cpp test/effort_test.cpp test/engine_test.cpp test/params_test.cpp test/huge_object_test.cpp
-  DEPS manava::perspective)
+  DEPS manava::perspective fmt::fmt)
 manava_test(perspective_scenario_test
   SOURCES test/scenario_test.cpp
   DEPS manava::perspective
   LABELS scenario)
 manava_test(perspective_defects_test
   SOURCES test/defects_test.cpp
-  DEPS manava::perspective
+  DEPS manava::perspective fmt::fmt
   LABELS scenario)
 manava_test(perspective_accuracy_test
   SOURCES test/accuracy_test.cpp

@@ -39,7 +39,7 @@ struct IkParams {
   int restarts = 8;          ///< random restarts after the seeded attempt
   int iterations = 80;       ///< solver iterations per attempt
   double tolerance = 0.002;  ///< m position error; the same in rad for orientation
-  double budget_ms = 100;    ///< safety cap per query
+  double budget_ms = 1000;   ///< safety cap per query (the attempt count is the limit)
   IkSolverKind solver = IkSolverKind::kLma;
 
   template <class Self, class Visit>

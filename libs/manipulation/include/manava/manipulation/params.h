@@ -77,7 +77,7 @@ struct MotionParams {
   double approach = 0.10;         ///< m, pre-grasp and retreat offset along the approach
   double lift = 0.15;             ///< m, lift after grasping
   int planner_iterations = 3000;  ///< RRTConnect iterations per segment (the reproducible limit)
-  double planner_ms = 1000;       ///< safety cap per segment
+  double planner_ms = 3000;       ///< safety cap per segment
   double range = 0.6;             ///< rad, RRTConnect step
   double check_step = 0.02;       ///< rad, motion-check resolution
   double output_step = 0.05;      ///< rad, waypoint spacing of the trajectories
