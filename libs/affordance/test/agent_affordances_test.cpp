@@ -9,12 +9,14 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "independent_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/world/scene_loader.h"
 #include "manava_build_paths.h"
 
 namespace manava::affordance {
 namespace {
+using checks::withinArmLength;
 
 using perspective::Ability;
 using perspective::Effort;
@@ -28,21 +30,6 @@ struct Fixture {
     engine->computeAll();
   }
 };
-
-bool withinArmLength(const perspective::PerspectiveEngine& e, AgentId a, Effort lvl, const Vec3& p) {
-  const auto& agent = e.scene().agent(a);
-  const double half_diag = 0.5 * std::sqrt(3.0) * e.grid().cell();
-  for (const auto& st : e.agent(a).states) {
-    if (st.spec->ability != Ability::kReach || st.spec->level > lvl) continue;
-    // p_WS_steps[step][arm]: the shoulder of every arm at every swept step.
-    for (const auto& step : st.p_WS_steps)
-      for (std::size_t h = 0; h < step.size(); ++h)
-        if ((p - step[h]).norm() <=
-            agent.model->semantics.arms[h].reach_length * e.params().reach_scale + half_diag + 1e-9)
-          return true;
-  }
-  return false;
-}
 
 const PlaceAffordance* placeOf(const AgentAffordances& a, EntityId e, bool into) {
   for (const auto& p : a.places)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 
+#include "independent_checks.h"
 #include "manava/affordance/affordance_facts.h"
 #include "manava/situation/fact_store.h"
 #include "manava/world/scene_loader.h"
@@ -15,6 +16,8 @@
 
 namespace manava::affordance {
 namespace {
+using checks::stateUnion;
+using checks::withinArmLength;
 
 using perspective::Ability;
 using perspective::Effort;
@@ -30,28 +33,6 @@ std::string detail(const situation::Fact& f, const std::string& key) {
   for (const auto& d : f.details)
     if (d.rfind(key + "=", 0) == 0) return d.substr(key.size() + 1);
   return "";
-}
-
-Bitset stateUnion(const perspective::PerspectiveEngine& e, AgentId a, Ability ab, Effort lvl) {
-  Bitset u(e.grid().cellCount());
-  for (const auto& st : e.agent(a).states)
-    if (st.spec->ability == ab && st.spec->level <= lvl)
-      if (const Bitset* m = e.stateMap(a, ab, st.spec->code)) u |= *m;
-  return u;
-}
-
-bool withinArmLength(const perspective::PerspectiveEngine& e, AgentId a, Effort lvl, const Vec3& p) {
-  const auto& agent = e.scene().agent(a);
-  const double half_diag = 0.5 * std::sqrt(3.0) * e.grid().cell();
-  for (const auto& st : e.agent(a).states) {
-    if (st.spec->ability != Ability::kReach || st.spec->level > lvl) continue;
-    for (const auto& step : st.p_WS_steps)
-      for (std::size_t h = 0; h < step.size(); ++h)
-        if ((p - step[h]).norm() <=
-            agent.model->semantics.arms[h].reach_length * e.params().reach_scale + half_diag + 1e-9)
-          return true;
-  }
-  return false;
 }
 
 Effort reachLevel(const perspective::EffortHierarchy& h, const std::string& name) {

@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "../src/geometry_internal.h"
+#include "independent_checks.h"
 #include "manava/core/error.h"
 #include "manava/core/file_io.h"
 #include "manava/core/random.h"
@@ -19,6 +20,8 @@
 
 namespace manava::affordance {
 namespace {
+using checks::stateUnion;
+using checks::withinArmLength;
 
 using perspective::Ability;
 using perspective::Effort;
@@ -43,31 +46,6 @@ Fixture& s13() {
 Fixture& defaultScene() {
   static Fixture f("table-two-humans-pr2.yaml");
   return f;
-}
-
-// Cells of the agent's reach (or see) states of level <= e, from the per-state maps.
-Bitset stateUnion(const perspective::PerspectiveEngine& e, AgentId a, Ability ab, Effort lvl) {
-  Bitset u(e.grid().cellCount());
-  for (const auto& st : e.agent(a).states)
-    if (st.spec->ability == ab && st.spec->level <= lvl)
-      if (const Bitset* m = e.stateMap(a, ab, st.spec->code)) u |= *m;
-  return u;
-}
-
-// Within arm's length of some swept shoulder point of a reach state of level <= e (geometry only).
-bool withinArmLength(const perspective::PerspectiveEngine& e, AgentId a, Effort lvl, const Vec3& p) {
-  const auto& agent = e.scene().agent(a);
-  const double half_diag = 0.5 * std::sqrt(3.0) * e.grid().cell();
-  for (const auto& st : e.agent(a).states) {
-    if (st.spec->ability != Ability::kReach || st.spec->level > lvl) continue;
-    // p_WS_steps[step][arm]: the shoulder of every arm at every swept step.
-    for (const auto& step : st.p_WS_steps)
-      for (std::size_t h = 0; h < step.size(); ++h)
-        if ((p - step[h]).norm() <=
-            agent.model->semantics.arms[h].reach_length * e.params().reach_scale + half_diag + 1e-9)
-          return true;
-  }
-  return false;
 }
 
 TEST(Tasks, LibraryHasTheSixBasicTasks) {
