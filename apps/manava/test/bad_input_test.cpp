@@ -12,6 +12,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "manava/core/file_io.h"
 #include "manava_build_paths.h"  // MANAVA_EXE and friends (generated)
@@ -213,11 +214,32 @@ TEST_F(BadInputCorpus, JsonDocumentsCarryVersionAndSchemaAndIntegerCounts) {
   EXPECT_EQ(text.find("9999999999"), std::string::npos);
 }
 
+// Which top-level demo sections differ, with the first differing line of each (so a failure says
+// where the runs diverged instead of printing two long documents).
+std::string differingSections(const std::string& a, const std::string& b) {
+  const auto ja = nlohmann::json::parse(a, nullptr, false);
+  const auto jb = nlohmann::json::parse(b, nullptr, false);
+  if (ja.is_discarded() || jb.is_discarded() || !ja.contains("sections") || !jb.contains("sections"))
+    return "(not both demo documents)";
+  std::string out;
+  for (const auto& [name, sa] : ja["sections"].items()) {
+    const nlohmann::json sb = jb["sections"].value(name, nlohmann::json());
+    if (sa == sb) continue;
+    std::istringstream la(sa.dump(1)), lb(sb.dump(1));
+    std::string x, y;
+    while (std::getline(la, x) && std::getline(lb, y) && x == y) {
+    }
+    out += "[" + name + ": " + x + " vs " + y + "] ";
+  }
+  return out.empty() ? "(same sections, different bytes)" : out;
+}
+
 TEST_F(BadInputCorpus, DemoWithoutTimingsIsByteIdenticalAcrossRuns) {
   const std::string a = stdoutOf(tmp_, "demo --json --no-timings --out " + (tmp_ / "d1").string());
   const std::string b = stdoutOf(tmp_, "demo --json --no-timings --out " + (tmp_ / "d2").string());
   ASSERT_FALSE(a.empty());
-  EXPECT_EQ(a, b);
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_TRUE(a == b) << "the demo sections that differ between the two runs: " << differingSections(a, b);
   const auto j = nlohmann::json::parse(a);
   EXPECT_EQ(j["schema"], "manava.demo/1");
   EXPECT_EQ(a.find("_ms\""), std::string::npos) << "a measured duration is left";
