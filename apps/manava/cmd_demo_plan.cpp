@@ -27,6 +27,10 @@ DemoSection planSection(const DemoContext& ctx) {
   req.object = *object;
   req.performer = *robot;
   req.target = *human;
+  // The deadline is the only clock in the demo (under valgrind, 50x slower, every other section is
+  // byte-identical): a wide safety net keeps the report the same on a slow or loaded machine. The
+  // give takes about 1.6 s on one quiet core.
+  req.deadline_ms = 120000;
   const manipulation::Plan plan = manipulation::planTask(engine, req);
   s.json = manipulation::planJson(plan, req, ctx.scene, engine.hierarchy());
   s.json.erase("trajectories");  // the waypoints are for `manava plan --out`; keep the report short
