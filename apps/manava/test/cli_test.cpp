@@ -51,11 +51,11 @@ TEST(Cli, VersionAndHelp) {
 // Every subcommand's --help, nested ones included, shows an example of that subcommand
 // (docs/cli.md, "Help"): the tree is walked from `manava --help`.
 TEST(Cli, EveryHelpShowsAnExample) {
-  std::vector<std::string> todo{""};
+  std::vector<std::string> pending{""};  // command paths whose help is still to read
   int checked = 0;
-  while (!todo.empty()) {
-    const std::string path = todo.back();
-    todo.pop_back();
+  while (!pending.empty()) {
+    const std::string path = pending.back();
+    pending.pop_back();
     const CliRun h = run(path + " --help");
     ASSERT_EQ(h.code, 0) << path << "\n" << h.out;
     if (!path.empty()) {
@@ -68,7 +68,7 @@ TEST(Cli, EveryHelpShowsAnExample) {
     std::istringstream lines(h.out.substr(section + 14));
     for (std::string line; std::getline(lines, line) && line.rfind("  ", 0) == 0;) {
       const std::string name = line.substr(2, line.find(' ', 2) - 2);
-      todo.push_back(path.empty() ? name : path + " " + name);
+      pending.push_back(path.empty() ? name : path + " " + name);
     }
   }
   EXPECT_GE(checked, 4);

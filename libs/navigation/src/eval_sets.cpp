@@ -14,24 +14,7 @@ constexpr double kWindowS = 60.0;
 /// Tracks overlapping [t0, t0 + window], rotated by `rotation` and centred at `centre` + jitter.
 std::vector<Track> placedWindow(const std::vector<Track>& all, double t0, const Vec2& centre, double rotation,
                                 const Vec2& jitter) {
-  std::vector<Track> in;
-  Vec2 lo = Vec2::Constant(1e9), hi = Vec2::Constant(-1e9);
-  for (const Track& t : all) {
-    if (t.end() < t0 || t.start() > t0 + kWindowS || t.t_s.size() < 3) continue;
-    in.push_back(t);
-    for (const Vec2& p : t.p) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  }
-  const Vec2 c = 0.5 * (lo + hi);
-  const Vec2 rc(std::cos(rotation) * c.x() - std::sin(rotation) * c.y(),
-                std::sin(rotation) * c.x() + std::cos(rotation) * c.y());
-  TrackPlacement pl;
-  pl.rotation_rad = rotation;
-  pl.time_offset_s = t0;
-  pl.offset_M = centre + jitter - rc;
-  return placeTracks(in, pl);
+  return placeTrackWindow(all, t0, kWindowS, centre + jitter, rotation);
 }
 
 Scenario run(const std::string& name, const OccupancyGrid& g, const Vec2& start, const Vec2& goal, double max_time) {

@@ -163,4 +163,26 @@ std::vector<PersonGroup> extractGroups(const std::vector<PersonState>& people, c
   return out;
 }
 
+std::vector<Track> placeTrackWindow(const std::vector<Track>& all, double t0, double window_s, const Vec2& centre_M,
+                                    double rotation_rad) {
+  std::vector<Track> in;
+  Vec2 lo = Vec2::Constant(1e9), hi = Vec2::Constant(-1e9);
+  for (const Track& t : all) {
+    if (t.end() < t0 || t.start() > t0 + window_s || t.t_s.size() < 3) continue;
+    in.push_back(t);
+    for (const Vec2& p : t.p) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  const Vec2 c = 0.5 * (lo + hi);
+  const Vec2 rc(std::cos(rotation_rad) * c.x() - std::sin(rotation_rad) * c.y(),
+                std::sin(rotation_rad) * c.x() + std::cos(rotation_rad) * c.y());
+  TrackPlacement pl;
+  pl.rotation_rad = rotation_rad;
+  pl.time_offset_s = t0;
+  pl.offset_M = centre_M - rc;
+  return placeTracks(in, pl);
+}
+
 }  // namespace manava::navigation

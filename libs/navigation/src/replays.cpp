@@ -12,25 +12,7 @@ constexpr double kWindowS = 60.0;
 
 /// Tracks of `file` overlapping [t0, t0 + window], placed so their bounding box centre is at `centre`.
 std::vector<Track> windowed(const std::filesystem::path& file, double t0, const Vec2& centre, double rotation) {
-  std::vector<Track> all = loadTracksCsv(file);
-  std::vector<Track> in;
-  Vec2 lo = Vec2::Constant(1e9), hi = Vec2::Constant(-1e9);
-  for (const Track& t : all) {
-    if (t.end() < t0 || t.start() > t0 + kWindowS || t.t_s.size() < 3) continue;
-    in.push_back(t);
-    for (const Vec2& p : t.p) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  }
-  TrackPlacement pl;
-  pl.rotation_rad = rotation;
-  pl.time_offset_s = t0;
-  const Vec2 c = 0.5 * (lo + hi);
-  const Vec2 rc(std::cos(rotation) * c.x() - std::sin(rotation) * c.y(),
-                std::sin(rotation) * c.x() + std::cos(rotation) * c.y());
-  pl.offset_M = centre - rc;
-  return placeTracks(in, pl);
+  return placeTrackWindow(loadTracksCsv(file), t0, kWindowS, centre, rotation);
 }
 
 void addTracks(Scenario& s, const std::vector<Track>& tracks, const Structure* free_check) {

@@ -49,6 +49,10 @@ struct TrackPlacement {
   double time_offset_s = 0.0;
 };
 std::vector<Track> placeTracks(const std::vector<Track>& tracks, const TrackPlacement& placement);
+/// The tracks (of >= 3 samples) overlapping [t0, t0 + window_s], rotated by `rotation_rad` and
+/// moved so that the centre of their bounding box lands on `centre_M`; time starts at t0.
+std::vector<Track> placeTrackWindow(const std::vector<Track>& all, double t0, double window_s, const Vec2& centre_M,
+                                    double rotation_rad);
 
 /// A group (spec §8): members within personal distance of another with agreeing speed and heading.
 struct PersonGroup {
