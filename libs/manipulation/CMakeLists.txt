@@ -17,7 +17,7 @@ target_link_options(manava_manipulation INTERFACE "LINKER:--push-state,--no-as-n
 target_include_directories(manava_manipulation SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 
 manava_test(manipulation_test
-  SOURCES test/pipeline_test.cpp test/arm_kinematics_test.cpp test/params_test.cpp test/planner_test.cpp test/checkers.cpp
+  SOURCES test/pipeline_test.cpp test/arm_kinematics_test.cpp test/params_test.cpp test/planner_test.cpp test/checkers.cpp test/jido_reach_test.cpp
   DEPS manava::manipulation fmt::fmt nlohmann_json::nlohmann_json LABELS scenario)
 manava_test(manipulation_cli_test SOURCES test/plan_cli_test.cpp DEPS manava::core nlohmann_json::nlohmann_json LABELS unit)
 if(TARGET manipulation_cli_test)

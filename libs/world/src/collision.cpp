@@ -121,9 +121,19 @@ const ModelCache& CollisionWorld::Impl::cacheFor(const AgentModel& model) const 
       cache.link_geoms.emplace_back(static_cast<int>(l), makeGeometry(g.shape));
       cache.X_LG.push_back(g.X_LG);
     }
-  // Links joined by a joint always touch at the joint.
-  for (const auto& j : kin.joints)
+  // Links joined by a joint always touch at the joint. A link without geometry (a frame between two
+  // joints, e.g. the KUKA LWR's roll joints) is merged into its parent for this rule, as MoveIt's
+  // default collision matrix does: otherwise the two primitive segments around an elbow count as a
+  // self-collision from about 85° of bend on, far inside the joint's limits.
+  for (const auto& j : kin.joints) {
+    int parent = j.parent_link;
+    while (kin.links[static_cast<std::size_t>(parent)].geometry.empty() &&
+           kin.links[static_cast<std::size_t>(parent)].parent_joint >= 0)
+      parent =
+          kin.joints[static_cast<std::size_t>(kin.links[static_cast<std::size_t>(parent)].parent_joint)].parent_link;
     cache.allowed.insert({std::min(j.parent_link, j.child_link), std::max(j.parent_link, j.child_link)});
+    cache.allowed.insert({std::min(parent, j.child_link), std::max(parent, j.child_link)});
+  }
   markTouchingPairs(model, kin.neutral(), cache);
   for (const auto& [name, preset] : model.semantics.postures) {
     Eigen::VectorXd q = kin.neutral();

@@ -111,5 +111,32 @@ agents:
   EXPECT_TRUE(cw.selfCollides(s, AgentId(0), X));
 }
 
+// Segments joined through a link without geometry (the LWR-like arm of jido.urdf: arm_2_link and
+// arm_4_link around the elbow frame arm_3_link) are adjacent, so bending the elbow within its
+// limits is no self-collision; the gripper folded back onto the base still is.
+TEST(CollisionWorld, ElbowBendIsNoSelfCollisionButTheHandInTheBaseIs) {
+  Scene s = testing::sceneFromText(R"(
+name: jido-self
+agents:
+  - {id: jido, type: robot, model: jido, pose: {xyz: [0, 0, 0]}}
+)");
+  const CollisionWorld cw(s);
+  const Agent& a = s.agent(AgentId(0));
+  const auto& kin = a.model->kinematics;
+  auto pose = [&](std::initializer_list<std::pair<const char*, double>> joints) {
+    Eigen::VectorXd q = a.q;
+    for (const auto& [j, deg] : joints) q[kin.joints[kin.jointIndex(j)].q_index] = deg2rad(deg);
+    std::vector<Pose> X;
+    forwardKinematics(kin, a.X_WB, q, X);
+    return X;
+  };
+  EXPECT_FALSE(cw.selfCollides(s, AgentId(0), a.X_WL));
+  EXPECT_FALSE(cw.selfCollides(s, AgentId(0), pose({{"arm_4", 110}})));
+  EXPECT_FALSE(cw.selfCollides(s, AgentId(0), pose({{"arm_2", 60}, {"arm_4", 110}})));
+  // Upper arm pitched back and down by 120°, the forearm straight down: it sinks into the
+  // base box behind the arm mount (not adjacent to any arm link).
+  EXPECT_TRUE(cw.selfCollides(s, AgentId(0), pose({{"arm_2", -120}, {"arm_4", -60}})));
+}
+
 }  // namespace
 }  // namespace manava::world
