@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <cstdio>
 
+#include "checkers.h"
 #include "manava/core/random.h"
 #include "manava/manipulation/object_props.h"
 #include "manava/world/collision.h"
@@ -123,6 +124,22 @@ TEST(JidoReach, SomeCollisionFreeConfigurationHoldsTheBottleAtAGrasp) {
   const Census c = graspCensus(f, "jido", "bottle", 6);
   EXPECT_GT(c.converged, 0);
   EXPECT_GT(c.free, 0);
+}
+
+// With that, the planner's Jido plans pass the independent checkers: a give held where the human
+// sees it, and a make-accessible put down upright and stable, both collision-free along the
+// trajectories at 0.01 rad.
+TEST(JidoReach, JidoGivesAndMakesAccessibleTheBottle) {
+  const Fixture f(bundled("jido-give.yaml"));
+  for (TaskType t : {TaskType::kGive, TaskType::kMakeAccessible}) {
+    const PlanRequest req = f.request(t, "bottle", "jido", "human");
+    const Plan plan = planTask(*f.engine, req);
+    ASSERT_TRUE(plan.outcome.ok()) << taskName(t) << ": " << plan.outcome.summary();
+    EXPECT_EQ(check::trajectoryCollision(f.scene, req, plan, 0.01), "") << taskName(t);
+    const bool held = t == TaskType::kGive;
+    EXPECT_GE(check::visibleFraction(f.scene, req, plan, held), 0.85) << taskName(t);
+    if (!held) EXPECT_EQ(check::stabilityProblem(f.scene, plan, req.object), "");
+  }
 }
 
 }  // namespace
