@@ -6,7 +6,11 @@
 #            downwards by l before its complement is taken, ambiguity 18)
 #   constraints: {agent: performer|target, ability: see|reach, value: true|false[, effort: <level>]}
 #            treated as a conjunction (Eq. 5.5); without `effort` the level comes from the
-#            least-effort loop (or the caller). value false = not in the map (ambiguity 19).
+#            least-effort loop (or the caller). value false = not in the map (ambiguity 19);
+#            hidden (see only) = not seen and occluded: in the field of view of one of the agent's
+#            see states up to the level, its line of sight blocked (not merely out of view);
+#            harder = not in the map at the level the agent needs for the task's object now
+#            ("harder to reach than now", ch. 10; no `effort`; no object or beyond reach: empty).
 #   weights: {criterion: weight} over the registered criteria comfort (the target sees and reaches
 #            it with less effort), object (close to the object's current place), performer (close
 #            to the performer's shoulder); a negative weight prefers the opposite (ambiguity 21).
@@ -39,25 +43,35 @@ tasks:
       - {agent: target, ability: reach, value: true}
       - {agent: performer, ability: reach, value: true}
     weights: {comfort: 1.0, object: 0.5}
-  hide:
+  hide:                    # Fig. 5.9: not seen (occluded or out of view) at the loop's effort
     domain: support
     kind: competitive
     constraints:
       - {agent: performer, ability: reach, value: true}
       - {agent: target, ability: see, value: false}
     weights: {object: 1.0, performer: 0.5}
-  put-away:
+  hide-behind:             # hide behind an occluder: hidden from the target's eye even turning the head
+    domain: support        # (the manipulation planner's hide: its final ray test ignores the field of view)
+    kind: competitive
+    constraints:
+      - {agent: performer, ability: reach, value: true}
+      - {agent: target, ability: see, value: false}
+      - {agent: target, ability: see, value: hidden, effort: Head}
+    weights: {object: 1.0, performer: 0.5}
+  put-away:                # ch. 10 eq. 10.34: harder for the target to reach than now, still visible
     domain: support
     kind: competitive
     constraints:
       - {agent: performer, ability: reach, value: true}
-      - {agent: target, ability: reach, value: false}
+      - {agent: target, ability: reach, value: harder}
+      - {agent: target, ability: see, value: true}
     weights: {object: 1.0, performer: 0.5}
-  hide-away:
+  hide-away:               # ch. 10 eq. 10.36: harder to reach than now and hidden
     domain: support
     kind: competitive
     constraints:
       - {agent: performer, ability: reach, value: true}
       - {agent: target, ability: see, value: false}
-      - {agent: target, ability: reach, value: false}
+      - {agent: target, ability: see, value: hidden, effort: Head}
+      - {agent: target, ability: reach, value: harder}
     weights: {object: 1.0, performer: 0.5}

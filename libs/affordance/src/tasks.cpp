@@ -1,6 +1,8 @@
 // Agent–agent task candidates on Mightability Maps (Eq. 5.5) and the least-effort loop (§5.3).
 #include "manava/affordance/tasks.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <mutex>
@@ -113,7 +115,16 @@ TaskLibrary loadTaskLibrary(const std::filesystem::path& file, const perspective
         TaskConstraint tc;
         tc.role = c.at("agent").asEnum({"performer", "target"}) == "performer" ? Role::kPerformer : Role::kTarget;
         tc.ability = c.at("ability").asEnum({"see", "reach"}) == "see" ? Ability::kSee : Ability::kReach;
-        tc.value = c.at("value").asBool();
+        const std::string rel = c.at("value").asEnum({"true", "false", "hidden", "harder"});
+        tc.relation = rel == "true"     ? Relation::kIn
+                      : rel == "false"  ? Relation::kNotIn
+                      : rel == "hidden" ? Relation::kHidden
+                                        : Relation::kHarderThanNow;
+        tc.value = tc.relation == Relation::kIn;
+        if (tc.relation == Relation::kHidden && tc.ability != Ability::kSee)
+          c.at("value").fail("true, false or harder (hidden is a see relation)", "'hidden'");
+        if (tc.relation == Relation::kHarderThanNow && c.find("effort"))
+          c.at("effort").fail("no effort (harder takes the level the object needs now)", c.at("effort").describe());
         if (auto e = c.find("effort")) {
           Effort lvl;
           const std::string s = e->asString();
@@ -179,12 +190,13 @@ TaskEvaluator::TaskEvaluator(const perspective::PerspectiveEngine& engine, const
 
 const Bitset& TaskEvaluator::constraintMap(const TaskSpec& t, const TaskConstraint& c, AgentId agent, Effort e,
                                            std::optional<EntityId> object) {
-  const Bitset& raw = baseMap(agent, c.ability, e);
   // Object size (§5.2.4.1, ambiguity 18): the target's maps grow by a sphere of 2·l for
   // cooperative tasks. For competitive ones the object stands on the candidate cell and rises l
   // above it, so the target's map behind a `false` constraint grows downwards by l (a cell is
   // taken when no cell of that column is seen / reached) before it is complemented. The
   // performer's maps are used as they are, unless grow_performer (cooperative tasks) says otherwise.
+  const bool hidden = c.relation == Relation::kHidden;
+  const Bitset& raw = hidden ? notHiddenMap(agent, e) : baseMap(agent, c.ability, e);
   if (!object) return raw;
   if (c.role != Role::kTarget && !(params_.grow_performer && t.cooperative && c.value)) return raw;
   const double l = engine_.scene().entityAabb(*object).size().maxCoeff();
@@ -193,8 +205,8 @@ const Bitset& TaskEvaluator::constraintMap(const TaskSpec& t, const TaskConstrai
   if (!grow && !column) return raw;
   const double radius = (grow ? params_.grow_factor : params_.shrink_factor) * l;
   const int mm = static_cast<int>(std::lround(radius * 1000.0)) * (grow ? 1 : -1);
-  const auto key =
-      std::make_tuple(static_cast<int>(agent.value()), static_cast<int>(c.ability), static_cast<int>(e), mm);
+  const auto key = std::make_tuple(static_cast<int>(agent.value()), static_cast<int>(c.ability), static_cast<int>(e),
+                                   mm, static_cast<int>(hidden));
   auto it = grown_.find(key);
   if (it != grown_.end()) return it->second;
   if (grow)
@@ -226,6 +238,31 @@ const Bitset& TaskEvaluator::baseMap(AgentId agent, Ability a, Effort e) {
   return base_.emplace(key, std::move(m)).first->second;
 }
 
+const Bitset& TaskEvaluator::notHiddenMap(AgentId agent, Effort e) {
+  const int level = std::min(static_cast<int>(e), perspective::kMapLevels - 1);
+  const auto key = std::make_pair(static_cast<int>(agent.value()), level);
+  if (auto it = not_hidden_.find(key); it != not_hidden_.end()) return it->second;
+  const auto& ap = engine_.agent(agent);
+  Bitset occluded(engine_.grid().cellCount());
+  for (std::size_t si = 0; si < ap.see_states.size(); ++si)
+    if (static_cast<int>(ap.states[static_cast<std::size_t>(ap.see_states[si])].spec->level) <= level)
+      occluded |= ap.see[si].occluded;
+  Bitset m = ~occluded;
+  m |= baseMap(agent, Ability::kSee, static_cast<Effort>(level));
+  return not_hidden_.emplace(key, std::move(m)).first->second;
+}
+
+std::optional<Effort> TaskEvaluator::constraintLevel(const TaskConstraint& c, const TaskQuery& q,
+                                                     const AgentEfforts& pe, const AgentEfforts& te) const {
+  const AgentId agent = c.role == Role::kPerformer ? q.performer : q.target;
+  if (c.relation != Relation::kHarderThanNow)
+    return c.effort ? *c.effort : (c.role == Role::kPerformer ? pe : te).of(c.ability);
+  if (!q.object) return std::nullopt;
+  const Effort now = engine_.leastEffort(agent, *q.object, c.ability).effort;
+  if (static_cast<int>(now) >= perspective::kMapLevels) return std::nullopt;
+  return now;
+}
+
 void TaskEvaluator::prepare(const std::vector<AgentId>& agents, std::optional<EntityId> object) {
   if (!object) return;
   for (const auto& t : library_.tasks)
@@ -251,23 +288,41 @@ TaskResult TaskEvaluator::evaluate(const TaskQuery& q, const AgentEfforts& pe, c
   const auto& h = engine_.hierarchy();
   r.cells = spec->domain == TaskDomain::kSupport ? support_ : free_;
   r.reduction.push_back({spec->domain == TaskDomain::kSupport ? "domain(support)" : "domain(free)", r.cells.count()});
+  std::string beyond;  // a harder-than-now constraint whose object is absent or already beyond reach
   for (const auto& c : spec->constraints) {
     const AgentId agent = c.role == Role::kPerformer ? q.performer : q.target;
-    const Effort e = c.effort ? *c.effort : (c.role == Role::kPerformer ? pe : te).of(c.ability);
-    const Bitset& m = constraintMap(*spec, c, agent, e, q.object);
+    const std::string who = std::string(roleName(c.role)) + "." + perspective::abilityName(c.ability);
+    const std::optional<Effort> e = constraintLevel(c, q, pe, te);
+    if (!e) {
+      // Nothing is harder than what the agent cannot do now (or than an object not named).
+      r.cells.clear();
+      const std::string& name = engine_.scene().agent(agent).name;
+      beyond = q.object ? fmt::format("{} cannot {} the object now (beyond {}): no place is harder", name,
+                                      perspective::abilityName(c.ability),
+                                      effortLabel(h, c.ability, static_cast<Effort>(perspective::kMapLevels - 1)))
+                        : "harder than now needs the task's object";
+      r.reduction.push_back({who + "(harder than now)", 0});
+      continue;
+    }
+    const Bitset& m = constraintMap(*spec, c, agent, *e, q.object);
     if (c.value)
       r.cells &= m;
     else
       r.cells.subtract(m);
-    const std::string label = std::string(roleName(c.role)) + "." + perspective::abilityName(c.ability) + "(" +
-                              effortLabel(h, c.ability, e) + ")=" + (c.value ? "true" : "false");
+    static constexpr const char* kRel[] = {"true", "false", "hidden", "harder"};
+    const std::string label = who + "(" + effortLabel(h, c.ability, *e) +
+                              (c.relation == Relation::kHarderThanNow ? " now" : "") +
+                              ")=" + kRel[static_cast<int>(c.relation)];
     r.reduction.push_back({label, r.cells.count()});
   }
   if (r.cells.none()) {
     r.outcome.status = Status::kInfeasible;
     const std::string& last = r.reduction.back().constraint;
     r.outcome.failures.push_back(
-        {"candidates", last, {{"cells", 0}}, "no place satisfies every constraint of " + q.task + " at these efforts"});
+        {"candidates",
+         last,
+         {{"cells", 0}},
+         beyond.empty() ? "no place satisfies every constraint of " + q.task + " at these efforts" : beyond});
     return r;
   }
   r.outcome.status = Status::kExact;
@@ -360,8 +415,9 @@ std::size_t TaskEvaluator::scalarCount(const TaskQuery& q, const AgentEfforts& p
   std::vector<std::pair<const Bitset*, bool>> maps;
   for (const auto& c : spec->constraints) {
     const AgentId agent = c.role == Role::kPerformer ? q.performer : q.target;
-    const Effort e = c.effort ? *c.effort : (c.role == Role::kPerformer ? pe : te).of(c.ability);
-    maps.emplace_back(&constraintMap(*spec, c, agent, e, q.object), c.value);
+    const std::optional<Effort> e = constraintLevel(c, q, pe, te);
+    if (!e) return 0;
+    maps.emplace_back(&constraintMap(*spec, c, agent, *e, q.object), c.value);
   }
   const Bitset& domain = spec->domain == TaskDomain::kSupport ? support_ : free_;
   std::size_t n = 0;

@@ -68,6 +68,13 @@ TEST(Tasks, BadTaskFilesAreRejectedWithKeyAndLine) {
                InputError);  // Arm_Torso is a reach level, not a see level
   EXPECT_THROW(loadTaskLibrary(write("b.yaml", base + "      - {agent: judge, ability: see, value: true}\n"), h),
                InputError);
+  // hidden is a see relation; harder takes no effort (the object's level now).
+  EXPECT_THROW(loadTaskLibrary(write("h.yaml", base + "      - {agent: target, ability: reach, value: hidden}\n"), h),
+               InputError);
+  EXPECT_THROW(loadTaskLibrary(write("k.yaml", base + "      - {agent: target, ability: reach, value: harder, effort: "
+                                                      "Arm}\n"),
+                               h),
+               InputError);
   EXPECT_THROW(loadTaskLibrary(write("c.yaml", base + "      - {agent: target, ability: see, value: true}\n"
                                                       "    weights: {beauty: 1}\n"),
                                h),
@@ -377,6 +384,79 @@ TEST(Tasks, EffortStepsAndCaps) {
   EXPECT_EQ(maxStep(EffortCapLevels{}), 3);
   EXPECT_EQ(effortCriterionFrom("balance"), EffortCriterion::kBalance);
   EXPECT_FALSE(effortCriterionFrom("lazy").has_value());
+}
+
+// put-away's "harder to reach than now" (ch. 10): on jido-give the human reaches the bottle now at
+// some maintained level L; every candidate cell, and the l-high column above it (the object
+// stands there), lies outside the human's per-state reach union up to L, the human still sees the
+// cell, and Jido reaches it. Where the human cannot reach the object now (human1 and the default
+// scene's bottle), nothing is harder: no candidate, and the failure says why.
+TEST(Tasks, PutAwayPlacesAreHarderToReachThanNow) {
+  Fixture f("../manipulation/scenes/jido-give.yaml");
+  TaskEvaluator ev(*f.engine);
+  const TaskQuery q{"put-away", f.agent("jido"), f.agent("human"), f.entity("bottle")};
+  const Effort now = f.engine->leastEffort(q.target, *q.object, Ability::kReach).effort;
+  ASSERT_LT(static_cast<int>(now), perspective::kMapLevels);
+  const TaskResult r = ev.leastEffort(q, EffortCapLevels{}, EffortCapLevels{});
+  ASSERT_EQ(r.outcome.status, Status::kExact) << r.outcome.summary();
+  EXPECT_EQ(r.cells.count(), ev.scalarCount(q, r.performer_efforts, r.target_efforts));
+  const Bitset reach_now = stateUnion(*f.engine, q.target, Ability::kReach, now);
+  const Bitset sees = stateUnion(*f.engine, q.target, Ability::kSee, r.target_efforts.see);
+  const Bitset robot = stateUnion(*f.engine, q.performer, Ability::kReach, r.performer_efforts.reach);
+  const auto& g = f.engine->grid();
+  const double l = f.scene.entityAabb(*q.object).size().maxCoeff();
+  for (const auto& c : r.candidates) {
+    EXPECT_TRUE(sees.test(c.cell) && robot.test(c.cell));
+    for (double dz = 0; dz <= l + 1e-9; dz += g.cell()) {
+      std::array<int, 3> ijk{};
+      if (g.cellOf(c.xyz + Vec3(0, 0, dz), ijk))
+        EXPECT_FALSE(reach_now.test(g.index(ijk[0], ijk[1], ijk[2])))
+            << "cell " << c.cell << " +" << dz << " m reached at level " << int(now);
+    }
+  }
+  std::printf("put-away jido-give: human reaches the bottle now at level %d; %zu candidates\n", int(now),
+              r.candidates.size());
+  Fixture& d = defaultScene();
+  TaskEvaluator dev(*d.engine);
+  const TaskResult none = dev.leastEffort({"put-away", d.agent("pr2"), d.agent("human1"), d.entity("bottle")}, {}, {});
+  EXPECT_EQ(none.outcome.status, Status::kInfeasible);
+  const TaskResult one = dev.evaluate({"put-away", d.agent("pr2"), d.agent("human1"), d.entity("bottle")},
+                                      effortsAtStep(0), effortsAtStep(0), false);
+  ASSERT_FALSE(one.outcome.failures.empty());
+  EXPECT_NE(one.outcome.failures[0].message.find("cannot reach the object now"), std::string::npos)
+      << one.outcome.failures[0].message;
+}
+
+// hide-behind's "hidden" relation: every candidate is occluded, by an independent ray from the eye
+// of one of the target's see states up to Head against the true shapes, not merely out of view.
+TEST(Tasks, HideBehindPlacesAreOccludedByIndependentRays) {
+  Fixture& f = defaultScene();
+  TaskEvaluator ev(*f.engine);
+  const TaskQuery q{"hide-behind", f.agent("pr2"), f.agent("human1"), f.entity("tape")};
+  const TaskResult r = ev.leastEffort(q, EffortCapLevels{}, EffortCapLevels{});
+  ASSERT_EQ(r.outcome.status, Status::kExact) << r.outcome.summary();
+  const world::RayCaster rays(f.scene);
+  const auto& ap = f.engine->agent(q.target);
+  const EntityId self = f.scene.agent(q.target).entity;
+  const double cell = f.engine->grid().cell();
+  int blocked = 0;
+  for (const auto& c : r.candidates) {
+    bool any = false;
+    for (int s : ap.see_states) {
+      const auto& st = ap.states[static_cast<std::size_t>(s)];
+      if (st.spec->level > Effort::kLimb) continue;  // up to Head
+      const Vec3 eye = st.X_WE.translation(), d = c.xyz - eye;
+      world::Ray ray;
+      ray.origin = eye.cast<float>();
+      ray.direction = d.normalized().cast<float>();
+      ray.t_max = static_cast<float>(d.norm() - cell);
+      any |= rays.cast(ray, self).hit();
+    }
+    blocked += any;
+    EXPECT_TRUE(any) << "cell " << c.cell << " at " << c.xyz.transpose() << " has a clear line of sight";
+  }
+  std::printf("hide-behind default scene: %zu candidates, %d blocked on the centre ray\n", r.candidates.size(),
+              blocked);
 }
 
 }  // namespace

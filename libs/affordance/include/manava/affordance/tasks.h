@@ -25,11 +25,19 @@ namespace manava::affordance {
 enum class Role : std::uint8_t { kPerformer, kTarget };
 const char* roleName(Role r);
 
+/// How a constraint holds its map (YAML `value`): in it (true), not in it (false), hidden (see
+/// only: not seen and occluded, i.e. in the field of view of one of the agent's see states up to
+/// the level with its line of sight blocked — not merely outside every field of view), or harder
+/// (not in the map at the level the agent needs for the query's object now: "harder to see /
+/// reach than now", ch. 10 put-away / hide-away; needs the query's object).
+enum class Relation : std::uint8_t { kIn, kNotIn, kHidden, kHarderThanNow };
+
 /// One constraint of a task (Eq. 5.4). `effort` unset: the level the effort loop gives the role.
 struct TaskConstraint {
   Role role = Role::kTarget;
   perspective::Ability ability = perspective::Ability::kSee;
-  bool value = true;
+  bool value = true;  ///< relation == kIn (every other relation takes cells out)
+  Relation relation = Relation::kIn;
   std::optional<perspective::Effort> effort;
 };
 
@@ -163,6 +171,7 @@ class TaskEvaluator {
   void prepare(const std::vector<AgentId>& agents, std::optional<EntityId> object);
 
   const TaskLibrary& library() const { return library_; }
+  const TaskParams& params() const { return params_; }
 
  private:
   /// Steps f–g of Fig. 5.6: weights from the task's criteria, candidates sorted best first.
@@ -171,12 +180,19 @@ class TaskEvaluator {
   const Bitset& baseMap(AgentId agent, perspective::Ability a, perspective::Effort e);
   const Bitset& constraintMap(const TaskSpec& t, const TaskConstraint& c, AgentId agent, perspective::Effort e,
                               std::optional<EntityId> object);
+  /// Cells visible or not occluded in every see state up to level e (the complement of hidden).
+  const Bitset& notHiddenMap(AgentId agent, perspective::Effort e);
+  /// The level a constraint uses: its own, the loop's, or (harder) the one needed for the object
+  /// now; nullopt when the object is absent or beyond the maintained levels (nothing is harder).
+  std::optional<perspective::Effort> constraintLevel(const TaskConstraint& c, const TaskQuery& q,
+                                                     const AgentEfforts& pe, const AgentEfforts& te) const;
   const perspective::PerspectiveEngine& engine_;
   const TaskLibrary& library_;
   TaskParams params_;
   Bitset free_, support_;
-  std::map<std::tuple<int, int, int, int>, Bitset> grown_;  ///< (agent, ability, effort, ±radius mm)
-  std::map<std::tuple<int, int, int>, Bitset> base_;        ///< (agent, ability, level)
+  std::map<std::tuple<int, int, int, int, int>, Bitset> grown_;  ///< (agent, ability, effort, ±radius mm, hidden)
+  std::map<std::tuple<int, int, int>, Bitset> base_;             ///< (agent, ability, level)
+  std::map<std::pair<int, int>, Bitset> not_hidden_;             ///< (agent, level)
 };
 
 /// The step index's efforts: see = k, reach = min(k + 1, Whole_Body).
