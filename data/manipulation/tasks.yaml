@@ -2,12 +2,11 @@
 # shared/spec/ch07_hri_task_planner.md §2.9). Angles in degrees. Read strictly by
 # libs/manipulation/src/params.cpp: unknown keys and out-of-range values are errors.
 #
-# human.see / human.reach: required  - the target sees / reaches the place at the step's effort
-#                          forbidden - the target must NOT see / reach it at level `hidden_at`
-#                          harder    - reach needs more effort than the object needs now (put-away)
-#                          ignore
+# places: the affordance library task (data/affordance/tasks.yaml; default: the same name) whose
+#         candidate places are searched: its see / reach / hidden / harder constraints on the target
+#         and the performer (Eq. 5.5), at the step's effort for the target and `robot` for the robot.
 # place: hold (held in space: show, give) or support (stable placement on a support plane).
-# grow: target maps grown by grow x the object's longest side (cooperative tasks, §5.2.4.1; the
+# grow: cooperative tasks' target maps grown by grow x the object's longest side (§5.2.4.1; the
 #       thesis says a 2l sphere, the original code a cube of l: we take 1.0, spec ambiguity 7).
 # visibility: accepted fraction of the object seen from the target's eye with the robot posed
 #       (original code init_visibility_acceptance_for_tasks: show/give [0.9, 1.1],
@@ -21,7 +20,6 @@ effort_schedule:
 tasks:
   show:
     place: hold
-    human: {see: required, reach: ignore}
     robot: {see: Head, reach: Arm}
     grow: 1.0
     front_tol: 75          # object X (front) toward the target's eye (code 75, thesis 60)
@@ -32,7 +30,6 @@ tasks:
     weight: near_target
   give:
     place: hold
-    human: {see: required, reach: required}
     robot: {see: Head, reach: Arm}
     grow: 1.0
     front_tol: 75
@@ -43,7 +40,6 @@ tasks:
     weight: near_target
   make-accessible:
     place: support
-    human: {see: required, reach: required}
     robot: {see: Head, reach: Arm}
     grow: 1.0
     top_tol: 60            # "maintain the top upright from the human's perspective"
@@ -52,8 +48,7 @@ tasks:
     weight: near_target
   hide:
     place: support
-    human: {see: forbidden, reach: ignore}
-    hidden_at: Head        # not visible even by turning the head (original code: fixed Head states)
+    places: hide-behind    # occluded from the eye even turning the head (original code: fixed Head states)
     robot: {see: Head, reach: Arm}
     grow: 0.0
     simultaneous_grasp: false
@@ -61,7 +56,6 @@ tasks:
     weight: near_object
   put-away:                # ch. 10 eq. 10.34: harder to reach than now, still visible, on a support
     place: support
-    human: {see: required, reach: harder}
     robot: {see: Head, reach: Arm}
     grow: 0.0
     simultaneous_grasp: false
@@ -69,8 +63,6 @@ tasks:
     weight: near_object
   hide-away:               # ch. 10 eq. 10.36: harder to reach and not visible
     place: support
-    human: {see: forbidden, reach: harder}
-    hidden_at: Head
     robot: {see: Head, reach: Arm}
     grow: 0.0
     simultaneous_grasp: false

@@ -42,6 +42,8 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& opt) {
     const world::Scene scene = world::loadScene(dataDir() / c.scene);
     perspective::PerspectiveEngine engine(scene);
     engine.computeAll();
+    // One affordance evaluator per scene: its grown maps are shared by every plan on it.
+    affordance::TaskEvaluator places = placeEvaluator(engine, *scene.findEntity(c.object));
     for (TaskType t : kAllTasks) {
       for (int s = 0; s < opt.seeds; ++s) {
         PlanRequest req;
@@ -51,7 +53,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& opt) {
         req.target = *scene.findAgent(c.human);
         req.seed = static_cast<std::uint64_t>(s + 1);
         req.deadline_ms = opt.deadline_ms;
-        const Plan p = planTask(engine, req);
+        const Plan p = planTask(engine, req, defaultTaskSet(), defaultPlannerParams(), &places);
         ++total;
         ok += p.outcome.ok();
         solver = p.ik_solver;
@@ -74,7 +76,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& opt) {
                               {"failure", p.outcome.ok() ? "" : p.outcome.summary()}};
         if (s < opt.reference_seeds) {
           req.naive_order = true;
-          const Plan r = planTask(engine, req);
+          const Plan r = planTask(engine, req, defaultTaskSet(), defaultPlannerParams(), &places);
           run["reference_ms"] = r.ms;
           run["reference_ok"] = r.outcome.ok();
           ++paired;

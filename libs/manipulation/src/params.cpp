@@ -1,5 +1,6 @@
 #include "manava/manipulation/params.h"
 
+#include "manava/affordance/tasks.h"
 #include "manava/core/file_io.h"
 #include "manava/core/yaml_input.h"
 
@@ -39,27 +40,21 @@ double readAngle(const YamlValue& v, double lo, double hi) {
   return deg2rad(d);
 }
 
-AbilityRule readRule(const YamlValue& v, bool allow_harder) {
-  const std::string s = allow_harder ? v.asEnum({"required", "forbidden", "harder", "ignore"})
-                                     : v.asEnum({"required", "forbidden", "ignore"});
-  if (s == "required") return AbilityRule::kRequired;
-  if (s == "forbidden") return AbilityRule::kForbidden;
-  if (s == "harder") return AbilityRule::kHarder;
-  return AbilityRule::kIgnore;
-}
-
 TaskSpec readTask(const YamlValue& v, TaskType t, const perspective::EffortHierarchy& h) {
   using perspective::Ability;
-  v.allowOnly({"place", "human", "hidden_at", "robot", "grow", "front_tol", "top_tol", "wrist_tol",
-               "simultaneous_grasp", "visibility", "weight"});
+  v.allowOnly({"place", "places", "robot", "grow", "front_tol", "top_tol", "wrist_tol", "simultaneous_grasp",
+               "visibility", "weight"});
   TaskSpec s;
   s.type = t;
   s.place = v.at("place").asEnum({"hold", "support"}) == "hold" ? PlaceType::kHold : PlaceType::kSupport;
-  const YamlValue hu = v.at("human");
-  hu.allowOnly({"see", "reach"});
-  s.human_see = readRule(hu.at("see"), false);
-  s.human_reach = readRule(hu.at("reach"), true);
-  if (auto x = v.find("hidden_at")) s.hidden_at = readEffort(*x, h, Ability::kSee);
+  s.places = taskName(t);
+  if (auto x = v.find("places")) s.places = x->asString();
+  const affordance::TaskSpec* lib = affordance::defaultTaskLibrary().find(s.places);
+  const YamlValue& where = v.find("places") ? *v.find("places") : v.at("place");
+  if (!lib) where.fail("a task of data/affordance/tasks.yaml", "'" + s.places + "'");
+  if ((lib->domain == affordance::TaskDomain::kSupport) != (s.place == PlaceType::kSupport))
+    where.fail(std::string("an affordance task whose domain is ") + (s.place == PlaceType::kHold ? "free" : "support"),
+               "'" + s.places + "'");
   const YamlValue ro = v.at("robot");
   ro.allowOnly({"see", "reach"});
   s.robot_see = readEffort(ro.at("see"), h, Ability::kSee);

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "manava/affordance/agent_affordances.h"
+#include "manava/core/file_io.h"
 #include "planner_internal.h"
 
 namespace manava::manipulation {
@@ -42,6 +43,19 @@ EntityId supportUnder(const world::Scene& s, EntityId object) {
   return best;
 }
 
+/// The affordance evaluation the planner asks for: cooperative maps grown by `grow` x l; for
+/// competitive tasks the column above a support cell that must stay unseen / unreached is the
+/// object's smallest side high (the lowest it can rest: the planner tries every stable placement,
+/// and the ray-cast visibility stays the final test), not its longest side.
+affordance::TaskParams placeParams(double grow, const world::Scene& scene, EntityId object) {
+  affordance::TaskParams tp = affordance::loadTaskParams(dataDir() / "affordance" / "tasks.yaml");
+  const Vec3 size = shapeAabb(scene.entity(object).shape, Pose::Identity()).size();
+  tp.grow_factor = grow;
+  tp.shrink_factor = size.maxCoeff() > 0 ? size.minCoeff() / size.maxCoeff() : 0.0;
+  tp.max_candidates = 0;
+  return tp;
+}
+
 Plan invalid(const PlanRequest& req, const std::string& msg) {
   Plan p;
   p.task = req.task;
@@ -56,7 +70,7 @@ Plan invalid(const PlanRequest& req, const std::string& msg) {
 }  // namespace
 
 PlannerContext::PlannerContext(const perspective::PerspectiveEngine& e, const PlanRequest& r, const TaskSpec& t,
-                               const TaskSet& ts, const PlannerParams& p)
+                               const TaskSet& ts, const PlannerParams& p, affordance::TaskEvaluator* shared)
     : engine(e),
       scene(e.scene()),
       req(r),
@@ -77,7 +91,20 @@ PlannerContext::PlannerContext(const perspective::PerspectiveEngine& e, const Pl
   initial_support = supportUnder(scene, req.object);
   const auto& hs = human->model->semantics;
   eye = (human->X_WL[static_cast<std::size_t>(hs.eye_link)] * hs.X_LE).translation();
-  human_reach_now = engine.leastEffort(req.target, req.object, perspective::Ability::kReach).effort;
+  // The library's growth radius is grow_factor x l; the planner's task table sets the factor.
+  const affordance::TaskLibrary& library = shared ? shared->library() : affordance::defaultTaskLibrary();
+  place_task = library.find(task.places);
+  const affordance::TaskParams tp = placeParams(task.grow, scene, req.object);
+  // (the growth factor matters to cooperative tasks only, the column height to competitive ones)
+  const bool same = shared && place_task &&
+                    (place_task->cooperative ? shared->params().grow_factor == tp.grow_factor
+                                             : shared->params().shrink_factor == tp.shrink_factor);
+  if (same) {
+    evaluator = shared;
+  } else {
+    own_evaluator = std::make_unique<affordance::TaskEvaluator>(e, library, tp);
+    evaluator = own_evaluator.get();
+  }
   caps = engine.agent(req.target).caps;
   if (req.max_human_effort) {
     caps.see = std::min(caps.see, *req.max_human_effort);
@@ -165,8 +192,14 @@ TrajectorySegment PlannerContext::segment(const std::string& name, bool holding,
   return s;
 }
 
+affordance::TaskEvaluator placeEvaluator(const perspective::PerspectiveEngine& engine, EntityId object,
+                                         const TaskSet& tasks) {
+  return affordance::TaskEvaluator(engine, affordance::defaultTaskLibrary(),
+                                   placeParams(tasks.at(TaskType::kGive).grow, engine.scene(), object));
+}
+
 Plan planTask(const perspective::PerspectiveEngine& engine, const PlanRequest& req, const TaskSet& tasks,
-              const PlannerParams& params) {
+              const PlannerParams& params, affordance::TaskEvaluator* places) {
   const Stopwatch watch;
   const world::Scene& scene = engine.scene();
   if (!req.object.valid() || req.object.value() >= scene.entities().size() ||
@@ -184,7 +217,8 @@ Plan planTask(const perspective::PerspectiveEngine& engine, const PlanRequest& r
     return invalid(req, "the target must be a human of the scene");
   if (!(req.deadline_ms > 0)) return invalid(req, "the deadline must be > 0 ms");
 
-  PlannerContext ctx(engine, req, tasks.at(req.task), tasks, params);
+  PlannerContext ctx(engine, req, tasks.at(req.task), tasks, params, places);
+  if (!ctx.place_task) return invalid(req, "the affordance library has no task '" + ctx.task.places + "'");
   Pipeline<Candidate> pipe;
   buildStages(ctx, pipe);
   SearchResult<Candidate> r = pipe.run(Candidate{}, ctx.deadline);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "manava/affordance/tasks.h"
 #include "manava/core/random.h"
 #include "manava/manipulation/arm_kinematics.h"
 #include "manava/manipulation/motion.h"
@@ -75,8 +76,12 @@ struct PlannerContext {
   std::vector<Pose> X_WL0;                   ///< robot link poses at the start configuration
   Pose X_WR = Pose::Identity();              ///< robot root link pose
   std::vector<double> reach_length;          ///< per arm, shoulder to tool (m)
-  perspective::Effort human_reach_now = perspective::Effort::kNoPossibleKnown;
   perspective::EffortCapLevels caps;
+  /// Candidate places: the affordance layer's task evaluator (the caller's, when it grows by the
+  /// task's factor, else one of our own) and the library task named by TaskSpec::places.
+  std::unique_ptr<affordance::TaskEvaluator> own_evaluator;
+  affordance::TaskEvaluator* evaluator = nullptr;
+  const affordance::TaskSpec* place_task = nullptr;
   // caches
   std::vector<std::optional<std::vector<int>>> grasp_lists;  ///< per arm: grasps passing the context tests
   std::map<std::pair<int, int>, PickResult> picks;
@@ -84,7 +89,7 @@ struct PlannerContext {
   std::vector<std::vector<Pose>> hold_orientations;  ///< unused slot for future per-place caches
 
   PlannerContext(const perspective::PerspectiveEngine& e, const PlanRequest& r, const TaskSpec& t, const TaskSet& ts,
-                 const PlannerParams& p);
+                 const PlannerParams& p, affordance::TaskEvaluator* shared);
 
   /// Full robot configuration with the arm's joints replaced.
   Eigen::VectorXd fullConfig(int arm, const Eigen::VectorXd& qa) const;

@@ -21,51 +21,25 @@ double angleBetween(const Vec3& a, const Vec3& b) {
 
 std::string deg(double rad) { return fmt::format("{:.0f}°", rad2deg(rad)); }
 
-/// Cells of `m` with a cell of `target` within `radius` (cell-centre distance): m AND grow(target),
-/// evaluated per candidate cell, which is far cheaper than growing the whole map when m is small
-/// (it is, once the robot's maps have been applied).
-Bitset nearAny(const Bitset& m, const Bitset& target, const perspective::WorkspaceGrid& g, double radius) {
-  const int n = static_cast<int>(std::floor(radius / g.cell() + 1e-9));
-  const double r2 = (radius / g.cell()) * (radius / g.cell()) + 1e-9;
-  std::vector<std::array<int, 3>> stencil;
-  for (int dk = -n; dk <= n; ++dk)
-    for (int dj = -n; dj <= n; ++dj)
-      for (int di = -n; di <= n; ++di)
-        if (di * di + dj * dj + dk * dk <= r2) stencil.push_back({di, dj, dk});
-  // Nearest offsets first: most hits are found at once.
-  std::stable_sort(stencil.begin(), stencil.end(), [](const auto& a, const auto& b) {
-    return a[0] * a[0] + a[1] * a[1] + a[2] * a[2] < b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
-  });
-  Bitset out(m.size());
-  m.forEach([&](std::size_t idx) {
-    const auto [i, j, k] = g.coords(idx);
-    for (const auto& d : stencil) {
-      const int a = i + d[0], b = j + d[1], c = k + d[2];
-      if (g.inside(a, b, c) && target.test(g.index(a, b, c))) {
-        out.set(idx);
-        return;
-      }
-    }
-  });
-  return out;
-}
-
 class Stages {
  public:
   explicit Stages(PlannerContext& c) : ctx_(c) {}
 
   // ---- 0: effort step (outer loop, least effort first) ----
   void effort(const Candidate&, StageSink<Candidate>& sink) {
-    const TaskSpec& t = ctx_.task;
-    const bool step_matters = t.human_see == AbilityRule::kRequired || t.human_reach == AbilityRule::kRequired;
+    // The target's constraints that the loop's effort sets: those "in the map" without a level of
+    // their own (hidden / not-seen / harder places do not get easier with the target's effort).
+    bool see_step = false, reach_step = false;
+    for (const affordance::TaskConstraint& c : ctx_.place_task->constraints)
+      if (c.role == affordance::Role::kTarget && c.relation == affordance::Relation::kIn && !c.effort)
+        (c.ability == Ability::kSee ? see_step : reach_step) = true;
     for (std::size_t i = 0; i < ctx_.tasks.schedule.size(); ++i) {
       const EffortStep& st = ctx_.tasks.schedule[i];
-      if ((t.human_see == AbilityRule::kRequired && st.see > ctx_.caps.see) ||
-          (t.human_reach == AbilityRule::kRequired && st.reach > ctx_.caps.reach)) {
+      if ((see_step && st.see > ctx_.caps.see) || (reach_step && st.reach > ctx_.caps.reach)) {
         sink.reject("above the target's effort cap");
         continue;
       }
-      if (i > 0 && !step_matters) {
+      if (i > 0 && !see_step && !reach_step) {
         sink.reject("the task's constraints do not depend on the effort step");
         continue;
       }
@@ -75,56 +49,53 @@ class Stages {
     }
   }
 
-  // ---- 1: candidate places (Eq. 5.5 on the maps at the step's effort) ----
+  /// "human1 reaches within Arm", "hidden from human1 within Head", …; `negated`: the reason a
+  /// cell fails it ("human1 does not reach within Arm", "not hidden from human1 within Head").
+  std::string constraintText(const affordance::TaskConstraint& c, Effort e, bool negated) const {
+    const auto& h = ctx_.engine.hierarchy();
+    const std::string& who = (c.role == affordance::Role::kTarget ? ctx_.human : ctx_.robot)->name;
+    const bool see = c.ability == Ability::kSee;
+    const std::string lvl = h.name(c.ability, e);
+    const std::string verb = see ? "see" : "reach";
+    bool in = c.relation == affordance::Relation::kIn;
+    switch (c.relation) {
+      case affordance::Relation::kIn:
+      case affordance::Relation::kNotIn:
+        if (negated) in = !in;
+        return in ? fmt::format("{} {} within {}", who, see ? "sees" : "reaches", lvl)
+                  : fmt::format("{} does not {} within {}", who, verb, lvl);
+      case affordance::Relation::kHidden:
+        return fmt::format("{}hidden from {} within {}", negated ? "not " : "", who, lvl);
+      case affordance::Relation::kHarderThanNow:
+        return negated ? fmt::format("as easy for {} to {} as now ({})", who, verb, lvl)
+                       : fmt::format("harder for {} to {} than now ({})", who, verb, lvl);
+    }
+    return {};
+  }
+
+  // ---- 1: candidate places: the affordance layer's task at the step's efforts (Eq. 5.5) ----
   void places(const Candidate& in, StageSink<Candidate>& sink) {
     const auto& g = ctx_.engine.grid();
-    const auto& h = ctx_.engine.hierarchy();
     const TaskSpec& t = ctx_.task;
     const EffortStep& st = ctx_.tasks.schedule[static_cast<std::size_t>(in.step)];
-    const std::string& hn = ctx_.human->name;
-    const std::string& rn = ctx_.robot->name;
-    Bitset m = t.place == PlaceType::kHold ? ~g.occupied() : g.supportCells();
-    const std::size_t total = m.count();
+    const affordance::TaskQuery q{t.places, ctx_.req.performer, ctx_.req.target, ctx_.req.object};
+    const affordance::AgentEfforts robot{t.robot_see, t.robot_reach}, human{st.see, st.reach};
+    const affordance::TaskResult r = ctx_.evaluator->evaluate(q, robot, human, false);
+    // The reduction of each constraint, in the library's order, as this stage's rejections.
     std::string what;
-    auto record = [&](Bitset n, const std::string& reason) {
-      sink.reject(reason, static_cast<std::int64_t>(m.count() - n.count()));
-      if (n.none() && m.any()) sink.emptiedBy(reason);
-      m = std::move(n);
-      what += (what.empty() ? "" : " and ") + reason.substr(reason.find(' ') + 1);
-    };
-    auto apply = [&](const Bitset& f, const std::string& reason) { record(m & f, reason); };
-    // The target's maps grown by the object's size (cooperative tasks, §5.2.4.1).
-    const double r = t.grow * ctx_.props.longest_side;
-    auto applyGrown = [&](const Bitset& f, const std::string& reason) {
-      record(r >= 0.5 * g.cell() ? nearAny(m, f, g, r) : m & f, reason);
-    };
-    const AgentId H = ctx_.req.target, R = ctx_.req.performer;
-    // The robot's own maps first: they are the smallest, so the grown tests below run on few cells.
-    apply(ctx_.engine.map(R, Ability::kReach, t.robot_reach),
-          fmt::format("not-reached-by {} within {}", rn, h.name(Ability::kReach, t.robot_reach)));
-    apply(ctx_.engine.map(R, Ability::kSee, t.robot_see),
-          fmt::format("not-seen-by {} within {}", rn, h.name(Ability::kSee, t.robot_see)));
-    if (t.human_see == AbilityRule::kRequired)
-      applyGrown(ctx_.engine.map(H, Ability::kSee, st.see),
-                 fmt::format("not-seen-by {} within {}", hn, h.name(Ability::kSee, st.see)));
-    if (t.human_see == AbilityRule::kForbidden)
-      apply(~ctx_.engine.map(H, Ability::kSee, t.hidden_at),
-            fmt::format("seen-by {} within {}", hn, h.name(Ability::kSee, t.hidden_at)));
-    if (t.human_reach == AbilityRule::kRequired)
-      applyGrown(ctx_.engine.map(H, Ability::kReach, st.reach),
-                 fmt::format("not-reached-by {} within {}", hn, h.name(Ability::kReach, st.reach)));
-    if (t.human_reach == AbilityRule::kHarder) {
-      const Effort now = ctx_.human_reach_now;
-      if (static_cast<int>(now) >= perspective::kMapLevels) {
-        const std::string why = fmt::format("object already beyond {}'s maintained reach", hn);
-        sink.reject(why, static_cast<std::int64_t>(m.count()));
-        sink.emptiedBy(why);
-        return;
-      }
-      apply(~ctx_.engine.map(H, Ability::kReach, now),
-            fmt::format("as-easy-for {} to reach as now ({})", hn, h.name(Ability::kReach, now)));
+    for (std::size_t i = 1; i < r.reduction.size(); ++i) {
+      const affordance::TaskConstraint& c = ctx_.place_task->constraints[i - 1];
+      const std::optional<Effort> e = ctx_.evaluator->constraintLevel(c, q, robot, human);
+      const std::string text = e ? constraintText(c, *e, false) : r.outcome.failures.front().message;
+      const auto n =
+          static_cast<std::int64_t>(r.reduction[i - 1].cells) - static_cast<std::int64_t>(r.reduction[i].cells);
+      sink.reject(e ? constraintText(c, *e, true) : text, n);
+      if (r.reduction[i].cells == 0 && r.reduction[i - 1].cells > 0)
+        sink.emptiedBy(e ? "no place where " + text : text);
+      what += (what.empty() ? "" : " and ") + text;
     }
-    sink.detail(fmt::format("{} of {} cells where {}", m.count(), total, what));
+    sink.detail(fmt::format("{} of {} {} cells where {} ({})", r.cells.count(), r.reduction.front().cells,
+                            t.place == PlaceType::kHold ? "free" : "support", what, t.places));
     struct Cell {
       std::size_t idx;
       Vec3 p;
@@ -133,7 +104,7 @@ class Stages {
     };
     std::vector<Cell> cells;
     std::int64_t retested = 0, bad_support = 0;
-    m.forEach([&](std::size_t idx) {
+    r.cells.forEach([&](std::size_t idx) {
       if (ctx_.tested_cells.count(idx)) {
         ++retested;
         return;

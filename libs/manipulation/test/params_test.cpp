@@ -26,7 +26,8 @@ TEST(Params, BundledFilesLoadWithTheSpecThresholds) {
   EXPECT_DOUBLE_EQ(ts.at(TaskType::kHide).vis_max, 0.05);
   EXPECT_TRUE(ts.at(TaskType::kGive).simultaneous_grasp);
   EXPECT_NEAR(*ts.at(TaskType::kShow).wrist_tol, deg2rad(75), 1e-12);
-  EXPECT_EQ(ts.at(TaskType::kPutAway).human_reach, AbilityRule::kHarder);
+  EXPECT_EQ(ts.at(TaskType::kPutAway).places, "put-away");
+  EXPECT_EQ(ts.at(TaskType::kHide).places, "hide-behind");
   const PlannerParams& p = defaultPlannerParams();
   EXPECT_DOUBLE_EQ(p.motion.lift, 0.15);
   EXPECT_NEAR(p.search.orientation_step, deg2rad(40), 1e-12);
@@ -49,8 +50,20 @@ TEST(Params, UnknownKeyAndBadRangeNameTheKey) {
   range.replace(range.find("visibility: {min: 0.9, max: 1.0}"), 32, "visibility: {min: 0.9, max: 0.5}");
   EXPECT_THROW(loadTaskSet(writeTemp("tasks_range.yaml", range), perspective::defaultEffortHierarchy()), InputError);
   std::string effort = text;
-  effort.replace(effort.find("hidden_at: Head"), 15, "hidden_at: Neck");
+  effort.replace(effort.find("robot: {see: Head"), 17, "robot: {see: Neck");
   EXPECT_THROW(loadTaskSet(writeTemp("tasks_effort.yaml", effort), perspective::defaultEffortHierarchy()), InputError);
+  // An affordance task that does not exist, or whose domain is not the task's place, names the key.
+  std::string places = text;
+  places.replace(places.find("places: hide-behind"), 19, "places: hide-under");
+  try {
+    loadTaskSet(writeTemp("tasks_places.yaml", places), perspective::defaultEffortHierarchy());
+    FAIL() << "accepted an unknown affordance task";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.formatAll().find("hide-under"), std::string::npos) << e.formatAll();
+  }
+  places = text;
+  places.replace(places.find("places: hide-behind"), 19, "places: give       ");
+  EXPECT_THROW(loadTaskSet(writeTemp("tasks_domain.yaml", places), perspective::defaultEffortHierarchy()), InputError);
 }
 
 TEST(Params, PlannerParamsThroughTheCoreFacility) {

@@ -170,6 +170,11 @@ class TaskEvaluator {
   /// bit operations).
   void prepare(const std::vector<AgentId>& agents, std::optional<EntityId> object);
 
+  /// The level a constraint uses: its own, the loop's, or (harder) the one needed for the object
+  /// now; nullopt when the object is absent or beyond the maintained levels (nothing is harder).
+  std::optional<perspective::Effort> constraintLevel(const TaskConstraint& c, const TaskQuery& q,
+                                                     const AgentEfforts& pe, const AgentEfforts& te) const;
+
   const TaskLibrary& library() const { return library_; }
   const TaskParams& params() const { return params_; }
 
@@ -182,10 +187,6 @@ class TaskEvaluator {
                               std::optional<EntityId> object);
   /// Cells visible or not occluded in every see state up to level e (the complement of hidden).
   const Bitset& notHiddenMap(AgentId agent, perspective::Effort e);
-  /// The level a constraint uses: its own, the loop's, or (harder) the one needed for the object
-  /// now; nullopt when the object is absent or beyond the maintained levels (nothing is harder).
-  std::optional<perspective::Effort> constraintLevel(const TaskConstraint& c, const TaskQuery& q,
-                                                     const AgentEfforts& pe, const AgentEfforts& te) const;
   const perspective::PerspectiveEngine& engine_;
   const TaskLibrary& library_;
   TaskParams params_;

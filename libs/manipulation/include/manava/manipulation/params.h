@@ -26,18 +26,16 @@ const char* taskName(TaskType t);
 std::optional<TaskType> taskFromName(const std::string& name);
 
 enum class PlaceType : std::uint8_t { kHold, kSupport };
-/// How a task constrains one ability of the target at a candidate place.
-enum class AbilityRule : std::uint8_t { kIgnore, kRequired, kForbidden, kHarder };
 
 struct TaskSpec {
   TaskType type = TaskType::kShow;
   PlaceType place = PlaceType::kHold;
-  AbilityRule human_see = AbilityRule::kRequired;
-  AbilityRule human_reach = AbilityRule::kIgnore;
-  perspective::Effort hidden_at = perspective::Effort::kLimb;  ///< level of the forbidden rules
-  perspective::Effort robot_see = perspective::Effort::kLimb;
+  /// The affordance library task (data/affordance/tasks.yaml) whose candidate places the planner
+  /// searches: its see / reach / hidden / harder constraints on both agents (Eq. 5.5).
+  std::string places;
+  perspective::Effort robot_see = perspective::Effort::kLimb;  ///< the performer's efforts in it
   perspective::Effort robot_reach = perspective::Effort::kLimb;
-  double grow = 1.0;                    ///< target maps grown by grow x longest side
+  double grow = 1.0;                    ///< cooperative: target maps grown by grow x longest side
   std::optional<double> front_tol;      ///< rad; object front toward the target's eye
   std::optional<double> top_tol;        ///< rad; object top within this of vertical
   std::optional<double> wrist_tol;      ///< rad; gripper approach toward the target's eye

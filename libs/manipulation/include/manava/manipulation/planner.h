@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "manava/affordance/tasks.h"
 #include "manava/core/ids.h"
 #include "manava/core/status.h"
 #include "manava/manipulation/object_props.h"
@@ -70,8 +71,16 @@ struct Plan {
 
 /// Plans one task. The engine must have computed the maps of the scene it refers to (computeAll);
 /// the scene itself is not modified. Bad requests give Status::kInvalidInput with the reason.
+/// Candidate places come from the affordance layer's task evaluator: pass one built on the same
+/// engine (placeEvaluator) to share its grown maps between plans; without one, each plan builds
+/// its own.
 Plan planTask(const perspective::PerspectiveEngine& engine, const PlanRequest& req,
-              const TaskSet& tasks = defaultTaskSet(), const PlannerParams& params = defaultPlannerParams());
+              const TaskSet& tasks = defaultTaskSet(), const PlannerParams& params = defaultPlannerParams(),
+              affordance::TaskEvaluator* places = nullptr);
+
+/// An evaluator over `engine` with the planner's growth factors for `object`, to pass to planTask.
+affordance::TaskEvaluator placeEvaluator(const perspective::PerspectiveEngine& engine, EntityId object,
+                                         const TaskSet& tasks = defaultTaskSet());
 
 /// Moves the object of a successful put-down plan to its place in `scene` (to sequence tasks, B7).
 void applyPlan(world::Scene& scene, const PlanRequest& req, const Plan& plan);
