@@ -142,5 +142,19 @@ TEST(JidoReach, JidoGivesAndMakesAccessibleTheBottle) {
   }
 }
 
+// jido-give has no occluder (its only hidden cells are in the bottle's own shadow); with a box on
+// the table (jido-hide) Jido hides the bottle behind it: at most 10 % visible by the checker's
+// pixel rays, stable on the table, collision-free, and lying on another facet (Fig. 7.16).
+TEST(JidoReach, JidoHidesTheBottleBehindTheBox) {
+  const Fixture f(bundled("jido-hide.yaml"));
+  const PlanRequest req = f.request(TaskType::kHide, "bottle", "jido", "human");
+  const Plan plan = planTask(*f.engine, req);
+  ASSERT_TRUE(plan.outcome.ok()) << plan.outcome.summary();
+  EXPECT_LE(check::visibleFraction(f.scene, req, plan, false), 0.1);
+  EXPECT_EQ(check::stabilityProblem(f.scene, plan, req.object), "");
+  EXPECT_EQ(check::trajectoryCollision(f.scene, req, plan, 0.01), "");
+  EXPECT_EQ(plan.support, *f.scene.findEntity("table"));
+}
+
 }  // namespace
 }  // namespace manava::manipulation
