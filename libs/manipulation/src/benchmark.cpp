@@ -29,6 +29,7 @@ nlohmann::json runPlanBenchmark(const PlanBenchmarkOptions& opt) {
       {"scenes/table-two-humans-pr2.yaml", "bottle", "pr2", "human1"},
       {"manipulation/scenes/three-objects.yaml", "cup", "pr2", "human1"},
       {"manipulation/scenes/jido-give.yaml", "bottle", "jido", "human"},
+      {"manipulation/scenes/jido-hide.yaml", "bottle", "jido", "human"},  // jido-give with an occluder
   };
   nlohmann::json runs = nlohmann::json::array();
   std::vector<double> staged_ms, paired_staged, paired_ref;
