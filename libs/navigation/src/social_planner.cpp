@@ -268,6 +268,8 @@ PlanResult SocialPlanner::planWith(const PlanRequest& req, const Deadline& deadl
   }
   StaticState st;
   st.relax_c3 = relax_c3;
+  st.c3_blocked = std::move(c3_scratch_);  // reuse the grid-sized buffer (no page faults per plan)
+  st.c3_blocked.clear();
   std::vector<std::pair<double, Vec2>> fm_d;  // dynamic milestones with their predicted times
   std::vector<Vec2> best;
   for (int d = 0; d <= rules_.max_dynamic_iterations; ++d) {
@@ -322,6 +324,7 @@ PlanResult SocialPlanner::planWith(const PlanRequest& req, const Deadline& deadl
     }
   }
   for (const auto& [t, p] : fm_d) out.dynamic_milestones_M.push_back(p);
+  c3_scratch_ = std::move(st.c3_blocked);
   if (!out.ok()) out.path_M.clear();
   out.length_m = polylineLength(out.path_M);
   out.plan_ms = sw.elapsedMs();

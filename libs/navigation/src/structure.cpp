@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <queue>
+#include <limits>
 #include <unordered_map>
 
 namespace manava::navigation {
@@ -29,43 +29,100 @@ namespace {
 constexpr int kDx8[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy8[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
-using QueueItem = std::pair<std::int64_t, std::int32_t>;  // squared distance in cells², cell
-using MinQueue = std::priority_queue<QueueItem, std::vector<QueueItem>, std::greater<>>;
-
 std::int64_t sqDist(int a, int b, int w) {
   const std::int64_t dx = a % w - b % w;
   const std::int64_t dy = a / w - b / w;
   return dx * dx + dy * dy;
 }
 
-/// Brushfire that lowers distances from the queued sites; tracks the bounding box of changes.
-void propagate(DistanceField& f, std::vector<std::int64_t>& d2, MinQueue& q, CellWindow* changed) {
-  const int w = f.width;
-  while (!q.empty()) {
-    const auto [dist2, idx] = q.top();
-    q.pop();
-    if (dist2 > d2[static_cast<std::size_t>(idx)]) continue;  // stale entry
-    const int site = f.site[static_cast<std::size_t>(idx)];
-    const int x = idx % w;
-    const int y = idx / w;
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx8[k];
-      const int ny = y + kDy8[k];
-      if (nx < 0 || ny < 0 || nx >= w || ny >= f.height) continue;
-      const int n = ny * w + nx;
-      const std::int64_t nd = sqDist(n, site, w);
-      if (nd < d2[static_cast<std::size_t>(n)]) {
-        d2[static_cast<std::size_t>(n)] = nd;
-        f.site[static_cast<std::size_t>(n)] = site;
-        f.dist_m[static_cast<std::size_t>(n)] = static_cast<float>(std::sqrt(static_cast<double>(nd)) * f.resolution);
-        q.push({nd, n});
-        if (changed) {
-          changed->lo = {std::min(changed->lo.x, nx), std::min(changed->lo.y, ny)};
-          changed->hi = {std::max(changed->hi.x, nx), std::max(changed->hi.y, ny)};
-        }
-      }
+constexpr std::int32_t kNoRow = -1;
+
+/// Column pass of the exact EDT for columns [x0, x1]: per cell, the row of the nearest blocked
+/// cell in its own column (the lower one on a tie), kNoRow when the column has none. A downward
+/// and an upward sweep, both in row-major order (cache friendly), O(height x columns).
+void columnPass(const OccupancyGrid& g, int x0, int x1, std::vector<std::int32_t>& col_row) {
+  const int w = g.width(), h = g.height();
+  for (int y = 0; y < h; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+      col_row[i] = g.at(static_cast<int>(i)) != CellState::kFree
+                       ? y
+                       : (y > 0 ? col_row[i - static_cast<std::size_t>(w)] : kNoRow);
     }
   }
+  std::vector<std::int32_t> next(static_cast<std::size_t>(x1 - x0 + 1), kNoRow);
+  for (int y = h - 1; y >= 0; --y) {
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+      std::int32_t& nb = next[static_cast<std::size_t>(x - x0)];
+      if (g.at(static_cast<int>(i)) != CellState::kFree) nb = y;
+      std::int32_t& r = col_row[i];
+      if (nb != kNoRow && (r == kNoRow || nb - y < y - r)) r = nb;
+    }
+  }
+}
+
+/// Scratch of the row pass (the lower envelope of one row's parabolas).
+struct RowScratch {
+  std::vector<std::int64_t> f;  ///< vertical squared distance per column (cells²)
+  std::vector<int> v;           ///< columns of the envelope's parabolas
+  std::vector<double> z;        ///< boundaries between them
+};
+
+/// Row pass of the exact EDT (Felzenszwalb & Huttenlocher 2012): the lower envelope of the
+/// parabolas (x - q)² + f(q) over the columns q that have a blocked cell, then each cell's
+/// minimum with its argmin (the site). O(width). Returns the number of cells whose site changed.
+int rowPass(int y, DistanceField& fd, RowScratch& sc, CellWindow* changed) {
+  const int w = fd.width;
+  const auto row = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+  sc.f.resize(static_cast<std::size_t>(w));
+  sc.v.resize(static_cast<std::size_t>(w));
+  sc.z.resize(static_cast<std::size_t>(w) + 1);
+  int k = -1;
+  for (int q = 0; q < w; ++q) {
+    const std::int32_t r = fd.column_row[row + static_cast<std::size_t>(q)];
+    if (r == kNoRow) continue;
+    const std::int64_t fq = static_cast<std::int64_t>(r - y) * (r - y);
+    sc.f[static_cast<std::size_t>(q)] = fq;
+    double s = 0.0;
+    while (k >= 0) {
+      const int p = sc.v[static_cast<std::size_t>(k)];
+      const std::int64_t num = (fq + static_cast<std::int64_t>(q) * q) -
+                               (sc.f[static_cast<std::size_t>(p)] + static_cast<std::int64_t>(p) * p);
+      s = static_cast<double>(num) / (2.0 * (q - p));
+      if (s > sc.z[static_cast<std::size_t>(k)]) break;
+      --k;
+    }
+    ++k;
+    sc.v[static_cast<std::size_t>(k)] = q;
+    sc.z[static_cast<std::size_t>(k)] = k == 0 ? -1e300 : s;
+    sc.z[static_cast<std::size_t>(k) + 1] = 1e300;
+  }
+  int n_changed = 0;
+  auto store = [&](int x, std::int32_t site, float d) {
+    const std::size_t i = row + static_cast<std::size_t>(x);
+    if (fd.site[i] == site && fd.dist_m[i] == d) return;
+    fd.site[i] = site;
+    fd.dist_m[i] = d;
+    ++n_changed;
+    if (changed) {
+      changed->lo = {std::min(changed->lo.x, x), std::min(changed->lo.y, y)};
+      changed->hi = {std::max(changed->hi.x, x), std::max(changed->hi.y, y)};
+    }
+  };
+  if (k < 0) {  // no blocked cell in any column
+    for (int x = 0; x < w; ++x) store(x, -1, std::numeric_limits<float>::infinity());
+    return n_changed;
+  }
+  int j = 0;
+  for (int x = 0; x < w; ++x) {
+    while (sc.z[static_cast<std::size_t>(j) + 1] < x) ++j;
+    const int q = sc.v[static_cast<std::size_t>(j)];
+    const std::int64_t d2 = static_cast<std::int64_t>(x - q) * (x - q) + sc.f[static_cast<std::size_t>(q)];
+    const std::int32_t r = fd.column_row[row + static_cast<std::size_t>(q)];
+    store(x, r * w + q, static_cast<float>(std::sqrt(static_cast<double>(d2)) * fd.resolution));
+  }
+  return n_changed;
 }
 
 Vec2 cellCentre(const OccupancyGrid& g, int idx) { return g.centre(g.cellOf(idx)); }
@@ -328,18 +385,12 @@ DistanceField computeDistanceField(const OccupancyGrid& g) {
   f.height = g.height();
   f.resolution = g.resolution();
   const std::size_t n = g.size();
-  f.dist_m.assign(n, std::numeric_limits<float>::infinity());
-  f.site.assign(n, -1);
-  std::vector<std::int64_t> d2(n, std::numeric_limits<std::int64_t>::max());
-  MinQueue q;
-  for (int idx = 0; idx < static_cast<int>(n); ++idx) {
-    if (g.at(idx) == CellState::kFree) continue;
-    f.dist_m[static_cast<std::size_t>(idx)] = 0.0f;
-    f.site[static_cast<std::size_t>(idx)] = idx;
-    d2[static_cast<std::size_t>(idx)] = 0;
-    q.push({0, idx});
-  }
-  propagate(f, d2, q, nullptr);
+  f.dist_m.assign(n, -1.0f);  // every cell is written by its row pass
+  f.site.assign(n, -2);
+  f.column_row.resize(n);
+  columnPass(g, 0, g.width() - 1, f.column_row);
+  RowScratch sc;
+  for (int y = 0; y < g.height(); ++y) rowPass(y, f, sc, nullptr);
   return f;
 }
 
@@ -347,6 +398,42 @@ namespace {
 std::uint64_t nextRevision() {
   static std::atomic<std::uint64_t> counter{0};
   return ++counter;
+}
+
+/// Largest clearance per coarse block, for the blocks that overlap `win` (fine cells).
+void updateCoarse(const OccupancyGrid& g, Structure& s, CellWindow win) {
+  CoarseLevel& c = s.coarse;
+  const int b = c.block;
+  const int w = g.width();
+  for (int by = win.lo.y / b; by <= win.hi.y / b; ++by) {
+    for (int bx = win.lo.x / b; bx <= win.hi.x / b; ++bx) {
+      float m = 0.0f;
+      for (int y = by * b; y < std::min(g.height(), (by + 1) * b); ++y) {
+        const float* d = s.field.dist_m.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+        for (int x = bx * b; x < std::min(w, (bx + 1) * b); ++x) m = std::max(m, d[x]);
+      }
+      c.max_clearance_m[static_cast<std::size_t>(by * c.width + bx)] = m;
+    }
+  }
+}
+
+void buildCoarse(const OccupancyGrid& g, Structure& s) {
+  CoarseLevel& c = s.coarse;
+  c.block = std::max(2, static_cast<int>(std::lround(s.params.coarse_cell_m / g.resolution())));
+  c.width = (g.width() + c.block - 1) / c.block;
+  c.height = (g.height() + c.block - 1) / c.block;
+  c.max_clearance_m.assign(static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height), 0.0f);
+  updateCoarse(g, s, {{0, 0}, {g.width() - 1, g.height() - 1}});
+}
+
+/// IBL candidates, thinning and labels from the interesting cells of the whole grid: a pure
+/// function of (grid, field, interesting), so an incremental update that re-runs it equals a
+/// full build.
+void extractIbls(const OccupancyGrid& g, Structure& s) {
+  s.ibls.clear();
+  const CellWindow all{{0, 0}, {g.width() - 1, g.height() - 1}};
+  thinInto(s.ibls, candidates(g, s, all), s.params);
+  labelIbls(g, s);
 }
 }  // namespace
 
@@ -359,52 +446,61 @@ Structure buildStructure(const OccupancyGrid& g, const StructureParams& params) 
   s.interesting.assign(g.size(), 0);
   const CellWindow all{{0, 0}, {g.width() - 1, g.height() - 1}};
   classifyCells(g, s, all);
-  thinInto(s.ibls, candidates(g, s, all), params);
-  labelIbls(g, s);
+  extractIbls(g, s);
+  buildCoarse(g, s);
   return s;
 }
 
-CellWindow updateStructureLocal(Structure& s, const OccupancyGrid& g, const std::vector<Cell>& new_blocked,
-                                double window_margin_m) {
+CellWindow updateStructure(Structure& s, const OccupancyGrid& g, CellWindow edited) {
+  CellWindow none{{g.width(), g.height()}, {-1, -1}};
   DistanceField& f = s.field;
-  std::vector<std::int64_t> d2(g.size());
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    const double d = f.dist_m[i] / f.resolution;
-    d2[i] =
-        f.site[i] < 0 ? std::numeric_limits<std::int64_t>::max() : sqDist(static_cast<int>(i), f.site[i], g.width());
-    (void)d;
+  if (f.width != g.width() || f.height != g.height() || f.column_row.size() != g.size()) {
+    s = buildStructure(g, s.params);  // not this grid's structure: nothing to update
+    return {{0, 0}, {g.width() - 1, g.height() - 1}};
   }
-  MinQueue q;
+  edited.lo = {std::max(0, edited.lo.x), std::max(0, edited.lo.y)};
+  edited.hi = {std::min(g.width() - 1, edited.hi.x), std::min(g.height() - 1, edited.hi.y)};
+  if (edited.empty()) return none;
+  s.revision = nextRevision();
+  // Columns crossing the edit: re-run their column pass; rows whose column data changed are
+  // the only rows whose envelope can change.
+  const int w = g.width();
+  std::vector<std::uint8_t> row_dirty(static_cast<std::size_t>(g.height()), 0);
+  const int x0 = edited.lo.x, x1 = edited.hi.x, cols = x1 - x0 + 1;
+  std::vector<std::int32_t> before(static_cast<std::size_t>(cols) * static_cast<std::size_t>(g.height()));
+  for (int y = 0; y < g.height(); ++y) {
+    const auto* row = f.column_row.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    std::copy(row + x0, row + x1 + 1, before.begin() + static_cast<std::ptrdiff_t>(y) * cols);
+  }
+  columnPass(g, x0, x1, f.column_row);
+  for (int y = 0; y < g.height(); ++y) {
+    const auto* row = f.column_row.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    row_dirty[static_cast<std::size_t>(y)] =
+        !std::equal(row + x0, row + x1 + 1, before.begin() + static_cast<std::ptrdiff_t>(y) * cols);
+  }
+  CellWindow changed = edited;  // cells whose state changed need reclassification too
+  RowScratch sc;
+  for (int y = 0; y < g.height(); ++y) {
+    if (row_dirty[static_cast<std::size_t>(y)]) rowPass(y, f, sc, &changed);
+  }
+  // A cell's Voronoi/IC test reads its own and its 8 neighbours' states and sites.
+  CellWindow win{{std::max(0, changed.lo.x - 1), std::max(0, changed.lo.y - 1)},
+                 {std::min(g.width() - 1, changed.hi.x + 1), std::min(g.height() - 1, changed.hi.y + 1)}};
+  classifyCells(g, s, win);
+  extractIbls(g, s);
+  updateCoarse(g, s, changed);
+  return win;
+}
+
+CellWindow updateStructureLocal(Structure& s, const OccupancyGrid& g, const std::vector<Cell>& new_blocked) {
   CellWindow win{{g.width(), g.height()}, {-1, -1}};
   for (const Cell& c : new_blocked) {
     if (!g.inside(c)) continue;
-    const int idx = g.index(c);
-    f.dist_m[static_cast<std::size_t>(idx)] = 0.0f;
-    f.site[static_cast<std::size_t>(idx)] = idx;
-    d2[static_cast<std::size_t>(idx)] = 0;
-    q.push({0, idx});
     win.lo = {std::min(win.lo.x, c.x), std::min(win.lo.y, c.y)};
     win.hi = {std::max(win.hi.x, c.x), std::max(win.hi.y, c.y)};
   }
   if (win.empty()) return win;
-  s.revision = nextRevision();
-  propagate(f, d2, q, &win);
-  const int m = static_cast<int>(std::ceil(window_margin_m / g.resolution()));
-  win.lo = {std::max(0, win.lo.x - m), std::max(0, win.lo.y - m)};
-  win.hi = {std::min(g.width() - 1, win.hi.x + m), std::min(g.height() - 1, win.hi.y + m)};
-  classifyCells(g, s, win);
-  // Drop IBLs that touch the window, then re-extract inside it and relabel.
-  const Vec2 lo_M = g.centre(win.lo);
-  const Vec2 hi_M = g.centre(win.hi);
-  auto touches = [&](const Ibl& l) {
-    const Vec2 mn = l.p1_M.cwiseMin(l.p2_M);
-    const Vec2 mx = l.p1_M.cwiseMax(l.p2_M);
-    return !(mx.x() < lo_M.x() || mn.x() > hi_M.x() || mx.y() < lo_M.y() || mn.y() > hi_M.y());
-  };
-  std::erase_if(s.ibls, touches);
-  thinInto(s.ibls, candidates(g, s, win), s.params);
-  labelIbls(g, s);
-  return win;
+  return updateStructure(s, g, win);
 }
 
 }  // namespace manava::navigation

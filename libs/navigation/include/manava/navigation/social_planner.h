@@ -83,6 +83,12 @@ class SocialPlanner : public GlobalPlanner {
   double distanceToGoal(const Vec2& p_M) const {
     return (last_relaxed_ ? field_relaxed_ : field_).costToGoal(grid_.cellAt(p_M));
   }
+  /// Coarse-to-fine construction of the goal fields on large grids (CoarseToFineParams; on by
+  /// default from 2 M cells). Drops the caches.
+  void setCoarseToFine(const CoarseToFineParams& p) {
+    field_.setCoarseToFine(p);
+    field_relaxed_.setCoarseToFine(p);
+  }
   /// Drops every cache (cost field, traversability): the next plan is a cold one.
   void invalidateCaches() {
     field_.invalidate();
@@ -104,6 +110,7 @@ class SocialPlanner : public GlobalPlanner {
   GoalCostField field_;
   GoalCostField field_relaxed_;  ///< without the C.3 blocked set (used only when C.3 is relaxed)
   bool last_relaxed_ = false;
+  std::vector<std::uint8_t> c3_scratch_;  ///< capacity of StaticState::c3_blocked kept between plans
 };
 
 }  // namespace manava::navigation

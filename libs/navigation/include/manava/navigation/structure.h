@@ -27,17 +27,25 @@ struct StructureParams {
   double corridor_parallel_deg = 15.0;  ///< IBLs of one corridor differ by less than this in direction
   double door_probe_m = 1.0;            ///< a door has wide space this far on both sides
   double corner_window_m = 0.25;  ///< half-size of the window that tests an IBL end for a convex (occluding) corner
+  /// Side of a cell of the coarse level used by coarse-to-fine search (not in the thesis: a
+  /// speed device for fine grids; 0.2 m = 4 LAAS cells, 16 at 4x upsampling).
+  double coarse_cell_m = 0.2;
 };
 
 /// Distance of every cell to the nearest blocked cell and that cell (the "site").
-/// Blocked = occupied or unknown. Computed by an 8-neighbour brushfire that propagates nearest
-/// sites (Euclidean to the propagated site, ≤ about 1 cell error in rare configurations).
+/// Blocked = occupied or unknown. Exact Euclidean distance between cell centres, computed by the
+/// linear-time separable EDT of Felzenszwalb & Huttenlocher (a column pass, then the lower
+/// envelope of parabolas per row); on equal distances the site is the one that pass picks, the
+/// same for a full build and an incremental update.
 struct DistanceField {
   int width = 0;
   int height = 0;
   double resolution = 0.05;
   std::vector<float> dist_m;       ///< metres from the cell centre to the nearest site centre; 0 on blocked cells
   std::vector<std::int32_t> site;  ///< index of the nearest blocked cell, -1 when the grid has none
+  /// The column pass: row of the nearest blocked cell in the cell's own column, -1 when none
+  /// (kept so that an edit re-runs only the columns and rows it touches).
+  std::vector<std::int32_t> column_row;
 };
 
 /// One interesting boundary line (IBL): the segment P1P2 between the two opposite nearest
@@ -54,6 +62,17 @@ struct Ibl {
   int component = -1;  ///< id of the corridor run this IBL belongs to (kCorridor only)
 };
 
+/// The coarse level of the structure (coarse-to-fine search, cost_field.h): the grid in blocks of
+/// block x block cells, each with the largest clearance of its cells, so "some cell of this block
+/// can hold the robot" is one comparison.
+struct CoarseLevel {
+  int block = 0;  ///< fine cells per coarse cell side
+  int width = 0;
+  int height = 0;
+  std::vector<float> max_clearance_m;  ///< per coarse cell, row-major
+  int coarseIndex(Cell fine) const { return (fine.y / block) * width + fine.x / block; }
+};
+
 /// Everything the planner needs about the static environment.
 /// Invalidated (must be rebuilt or updated) when the grid changes.
 struct Structure {
@@ -62,6 +81,7 @@ struct Structure {
   std::vector<std::uint8_t> interesting;  ///< 1 for interesting cells
   std::vector<Ibl> ibls;
   std::vector<std::int32_t> ibl_at;  ///< IBL id rasterized per cell (4-connected lines), -1 elsewhere
+  CoarseLevel coarse;
   StructureParams params;
   /// Process-unique stamp, renewed by buildStructure and by every updateStructureLocal; caches
   /// derived from the structure (GoalCostField) compare it. Copies share it (same content).
@@ -75,20 +95,27 @@ struct Structure {
 DistanceField computeDistanceField(const OccupancyGrid& grid);
 
 /// Builds distance field, Voronoi cells, ICs, thinned and labelled IBLs.
-/// Complexity O(N log N) in the number of cells.
+/// O(N) for the field and the cell tests; the IBL steps are near-linear in the interesting cells.
 Structure buildStructure(const OccupancyGrid& grid, const StructureParams& params = {});
 
-/// Local update after cells became occupied (a previously unknown obstacle, spec §2.4/§7):
-/// `grid` already contains the new cells, listed in `new_blocked`. Distances are lowered by a
-/// brushfire started at the new cells only, and Voronoi/IC/IBLs are rebuilt inside the window
-/// of cells whose distance changed, grown by `window_margin_m`. Returns that window as
-/// [lo, hi] cells. Removing obstacles needs a full rebuild.
+/// A window of cells [lo, hi], inclusive.
 struct CellWindow {
   Cell lo;
   Cell hi;
   bool empty() const { return lo.x > hi.x || lo.y > hi.y; }
 };
-CellWindow updateStructureLocal(Structure& s, const OccupancyGrid& grid, const std::vector<Cell>& new_blocked,
-                                double window_margin_m = 1.0);
+
+/// Incremental rebuild after cells inside `edited` changed state in `grid`, either way (an
+/// obstacle seen, moved or removed). The result equals buildStructure(grid, s.params) exactly,
+/// field by field (tested after random edits): only the columns crossing the edit re-run the EDT
+/// column pass, only the rows whose column data changed re-run the row pass, Voronoi/IC tests
+/// re-run in the bounding box of changed sites grown by one cell, and the IBLs (a pure function
+/// of the interesting cells) are re-extracted. Returns the reclassified window (empty: nothing
+/// changed). A structure of another grid size is rebuilt in full.
+CellWindow updateStructure(Structure& s, const OccupancyGrid& grid, CellWindow edited);
+
+/// updateStructure for the bounding box of `new_blocked` (cells that became occupied; `grid`
+/// already contains them), e.g. a previously unknown obstacle (spec §2.4/§7).
+CellWindow updateStructureLocal(Structure& s, const OccupancyGrid& grid, const std::vector<Cell>& new_blocked);
 
 }  // namespace manava::navigation
