@@ -28,6 +28,12 @@ std::vector<Entry> planners() {
   const RuleSet R;
   return {
       {"social", [R](const OccupancyGrid& g, const Structure& s) { return std::make_unique<SocialPlanner>(g, s, R); }},
+      {"social_coarse_to_fine",
+       [R](const OccupancyGrid& g, const Structure& s) {
+         auto p = std::make_unique<SocialPlanner>(g, s, R);
+         p->setCoarseToFine({.enabled = true, .min_cells = 0});  // forced on (the default starts at 2 M cells)
+         return p;
+       }},
       {"shortest", [R](const OccupancyGrid& g,
                        const Structure& s) { return std::make_unique<ShortestPlanner>(g, s, R.robot.radius_m); }},
       {"voronoi", [R](const OccupancyGrid& g,
@@ -135,7 +141,7 @@ TEST_P(Conformance, EqualRequestsGiveEqualPlansFreshOrReused) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryPlanner, Conformance, ::testing::Range(0, 4), [](const ::testing::TestParamInfo<int>& i) {
+INSTANTIATE_TEST_SUITE_P(EveryPlanner, Conformance, ::testing::Range(0, 5), [](const ::testing::TestParamInfo<int>& i) {
   return planners()[static_cast<std::size_t>(i.param)].name;
 });
 
