@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <queue>
 
@@ -112,11 +113,12 @@ bool GoalCostField::refreshMask(double inflation_m) {
     const CoarseLevel& cl = structure_.coarse;
     coarse_static_blocked_.assign(cl.max_clearance_m.size(), 0);
     const int w = grid_.width();
-    for (int y = 0; y < grid_.height(); ++y) {
-      const auto* row = static_blocked_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-      for (const auto* p = std::find(row, row + w, 1); p != row + w; p = std::find(p + 1, row + w, 1)) {
-        coarse_static_blocked_[static_cast<std::size_t>(cl.coarseIndex({static_cast<int>(p - row), y}))] = 1;
-      }
+    const std::uint8_t* all = static_blocked_.data();
+    for (const void* p = std::memchr(all, 1, n); p;) {  // memchr: the set is sparse (C.3 lines)
+      const auto i = static_cast<std::size_t>(static_cast<const std::uint8_t*>(p) - all);
+      coarse_static_blocked_[static_cast<std::size_t>(cl.coarseIndex(
+          {static_cast<int>(i % static_cast<std::size_t>(w)), static_cast<int>(i / static_cast<std::size_t>(w))}))] = 1;
+      p = i + 1 < n ? std::memchr(all + i + 1, 1, n - i - 1) : nullptr;
     }
     goal_idx_ = -1;
     any_dirty_ = false;
