@@ -33,7 +33,7 @@ struct CostFieldStats {
 struct CoarseToFineParams {
   bool enabled = true;
   std::size_t min_cells = 2'000'000;  ///< grids with fewer cells use the exact full field (LAAS 1x: 0.8 M)
-  double corridor_m = 1.0;            ///< half-width of the fine corridor around the coarse path
+  double corridor_m = 0.6;            ///< half-width of the fine corridor around the coarse path
 };
 
 /// Shortest 8-connected paths to a fixed goal, cached.
