@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -27,6 +28,14 @@ using manava::Deadline;
 using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+/// CPU time of this thread in ms: on a loaded machine (other builds sharing the cores) it shows
+/// what the wall clock would be on a quiet one, short of memory-bandwidth contention.
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
 
 std::filesystem::path mapPath(const std::string& name) {
   if (manava::sharedDataDir().empty()) return {};
@@ -80,12 +89,18 @@ CoarseToFineParams forced(bool on) {
 void BM_ScaleStructure(benchmark::State& st, int f) {
   const Scaled* s = laas(f);
   if (!s) return st.SkipWithError("shared data absent (maps/laas)");
+  double cpu = 0.0;
+  int n = 0;
   for (auto _ : st) {
     const auto t = Clock::now();
+    const double c0 = threadCpuMs();
     benchmark::DoNotOptimize(buildStructure(s->map));
+    cpu += threadCpuMs() - c0;
+    ++n;
     st.SetIterationTime(msSince(t) / 1e3);
   }
   st.counters["cells"] = static_cast<double>(s->map.size());
+  st.counters["cpu_ms"] = cpu / n;
 }
 
 void BM_ScaleIncremental(benchmark::State& st, int f) {
@@ -98,10 +113,11 @@ void BM_ScaleIncremental(benchmark::State& st, int f) {
   const Cell c = g.cellAt(s->request.start_M);
   const int half = static_cast<int>(0.5 / g.resolution());
   const CellWindow win{{c.x + 2 * half, c.y - half}, {c.x + 4 * half, c.y + half}};
-  double edit_ms = 0.0;
+  double edit_ms = 0.0, edit_cpu = 0.0;
   int edits = 0;
   for (auto _ : st) {
     const auto t = Clock::now();
+    const double c0 = threadCpuMs();
     for (const CellState state : {CellState::kOccupied, CellState::kFree}) {
       for (int y = win.lo.y; y <= win.hi.y; ++y)
         for (int x = win.lo.x; x <= win.hi.x; ++x)
@@ -110,11 +126,15 @@ void BM_ScaleIncremental(benchmark::State& st, int f) {
       ++edits;
     }
     edit_ms += msSince(t);
+    edit_cpu += threadCpuMs() - c0;
     st.SetIterationTime(msSince(t) / 1e3);
   }
   const auto t = Clock::now();
+  const double c0 = threadCpuMs();
   benchmark::DoNotOptimize(buildStructure(g));
   const double full = msSince(t);
+  st.counters["full_cpu_ms"] = threadCpuMs() - c0;
+  st.counters["cpu_ms_per_edit"] = edit_cpu / std::max(1, edits);
   st.counters["ms_per_edit"] = edit_ms / std::max(1, edits);
   st.counters["full_ms"] = full;
   st.counters["ratio_full_vs_edit"] = full / std::max(1e-9, edit_ms / std::max(1, edits));
@@ -131,18 +151,22 @@ void BM_ScalePlanCold(benchmark::State& st, int f) {
   exact.setCoarseToFine(forced(false));
   c2f.plan(s->request, Deadline::never());  // first touch of the planners' grid-sized buffers
   exact.plan(s->request, Deadline::never());
-  double c2f_ms = 0, exact_ms = 0, ratio = 0;
+  double c2f_ms = 0, exact_ms = 0, ratio = 0, c2f_cpu = 0, exact_cpu = 0;
   int n = 0, not_ok = 0;
   for (auto _ : st) {
     c2f.invalidateCaches();
     auto t = Clock::now();
+    double c0 = threadCpuMs();
     const PlanResult a = c2f.plan(s->request, Deadline::never());
     const double ta = msSince(t);
+    c2f_cpu += threadCpuMs() - c0;
     st.SetIterationTime(ta / 1e3);
     exact.invalidateCaches();
     t = Clock::now();
+    c0 = threadCpuMs();
     const PlanResult b = exact.plan(s->request, Deadline::never());
     exact_ms += msSince(t);
+    exact_cpu += threadCpuMs() - c0;
     c2f_ms += ta;
     not_ok += !a.ok() || !b.ok();
     ratio = b.length_m > 0 ? a.length_m / b.length_m : 0.0;
@@ -151,6 +175,8 @@ void BM_ScalePlanCold(benchmark::State& st, int f) {
   st.counters["cells"] = static_cast<double>(s->map.size());
   st.counters["c2f_ms"] = c2f_ms / n;
   st.counters["exact_ms"] = exact_ms / n;
+  st.counters["c2f_cpu_ms"] = c2f_cpu / n;
+  st.counters["exact_cpu_ms"] = exact_cpu / n;
   st.counters["speedup"] = exact_ms / std::max(1e-9, c2f_ms);
   st.counters["length_ratio"] = ratio;
   st.counters["corridor_builds"] = c2f.costFieldStats().corridor_builds;
