@@ -143,5 +143,80 @@ TEST(Params, KeysListsDottedFieldsInOrder) {
   EXPECT_EQ(k, expected);
 }
 
+// A flat struct whose file groups fields in sections, with an alias key and a list spelling.
+struct Flat {
+  double nominal_mps = 0.7;
+  double fetch_mps = 0.45;
+  double left_m = 1.0;
+  double right_m = 1.0;
+  Inner inner;
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("speeds", p, params::section([](auto& p, auto&& v) {
+        v("nominal_mps", p.nominal_mps, params::positive());
+        v("fetch_mps", p.fetch_mps, params::positive());
+      }));
+    // side_m sets both sides; left_m / right_m after it override one.
+    v("side_m", p, params::alias([](const YamlValue& y, auto& p, IssueCollector& issues) {
+        params::detail::readAny(y, p.left_m, issues, params::positive());
+        p.right_m = p.left_m;
+      }));
+    v("left_m", p.left_m, params::positive());
+    v("right_m", p.right_m, params::positive());
+    // [cell, layers] or the mapping.
+    v("inner", p.inner, params::custom([](const YamlValue& y, Inner& in, IssueCollector& issues) {
+        if (!y.isSequence()) return params::detail::readFields(y, in, issues);
+        const auto n = y.asNumbers(2);
+        in.cell = n[0];
+        in.layers = static_cast<int>(n[1]);
+      }));
+  }
+};
+
+TEST(Params, SectionsAliasesAndCustomReaders) {
+  Flat f;
+  params::readYaml(parseYamlString("speeds: {fetch_mps: 0.5}\nside_m: 2\nright_m: 3\ninner: [0.1, 4]\n", "f.yaml"), f);
+  EXPECT_DOUBLE_EQ(f.nominal_mps, 0.7);
+  EXPECT_DOUBLE_EQ(f.fetch_mps, 0.5);
+  EXPECT_DOUBLE_EQ(f.left_m, 2.0);
+  EXPECT_DOUBLE_EQ(f.right_m, 3.0);
+  EXPECT_DOUBLE_EQ(f.inner.cell, 0.1);
+  EXPECT_EQ(f.inner.layers, 4);
+  // The echo has the sections and the real fields, not the alias; it reads back to the same.
+  const nlohmann::json j = params::toJson(f);
+  EXPECT_DOUBLE_EQ(j.at("speeds").at("fetch_mps").get<double>(), 0.5);
+  EXPECT_FALSE(j.contains("side_m"));
+  EXPECT_EQ(j.at("inner").at("layers"), 4);
+  Flat back;
+  params::readYaml(parseYamlString(j.dump(), "echo.json"), back);
+  EXPECT_EQ(params::toJson(back), j);
+  const std::vector<std::string> keys = {"speeds.nominal_mps", "speeds.fetch_mps", "side_m", "left_m", "right_m",
+                                         "inner.cell",         "inner.layers"};
+  EXPECT_EQ(params::keys<Flat>(), keys);
+  f.fetch_mps = 0;
+  const auto bad = params::validate(f);
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_EQ(bad[0], "speeds.fetch_mps: expected a number > 0, got 0");
+  // Errors inside a section name the dotted key and the line.
+  try {
+    Flat g;
+    params::readYaml(parseYamlString("speeds:\n  nominal_mps: -1\n  walk: 2\n", "f.yaml"), g);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.formatAll(),
+              "f.yaml:3:3: key 'speeds.walk': expected one of the keys nominal_mps, fetch_mps, got unknown key 'walk'");
+  }
+  try {
+    Flat g;
+    params::readYaml(parseYamlString("speeds:\n  nominal_mps: -1\nside_m: 0\n", "f.yaml"), g);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string all = e.formatAll();
+    EXPECT_NE(all.find("f.yaml:2:16: key 'speeds.nominal_mps': expected a number > 0, got -1"), std::string::npos)
+        << all;
+    EXPECT_NE(all.find("f.yaml:3:9: key 'side_m': expected a number > 0, got 0"), std::string::npos) << all;
+  }
+}
+
 }  // namespace
 }  // namespace manava

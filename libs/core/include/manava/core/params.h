@@ -97,6 +97,35 @@ Names<E> names(std::vector<std::pair<std::string, E>> table) {
   return Names<E>{std::move(table)};
 }
 
+/// File keys grouped in a sub-mapping whose values live in the enclosing (flat) struct:
+/// `v("speeds", p, params::section([](auto& p, auto&& v) { v("nominal_mps", p.nominal_speed_mps); }))`.
+/// Read, echoed and checked like a nested struct.
+template <class F>
+struct Section {
+  F fields;
+};
+template <class F>
+Section<F> section(F fields) {
+  return Section<F>{std::move(fields)};
+}
+
+/// A field with its own reader, `read(const YamlValue&, Field&, IssueCollector&)`, for a second
+/// spelling such as a list form; it is echoed and checked as the field's kind. With `echo` false
+/// it is an alias that writes fields echoed under their own keys (skipped by toJson/validate).
+template <class F>
+struct Custom {
+  F read;
+  bool echo = true;
+};
+template <class F>
+Custom<F> custom(F read) {
+  return Custom<F>{std::move(read), true};
+}
+template <class F>
+Custom<F> alias(F read) {
+  return Custom<F>{std::move(read), false};
+}
+
 /// A parameter struct: has `template <class Self, class V> static void fields(Self&, V&&)`.
 template <class P>
 concept Fielded = requires(P& p) {
@@ -112,6 +141,29 @@ template <class V>
 struct IsStringMap<std::map<std::string, V>> : std::true_type {};
 
 namespace detail {
+
+template <class T>
+struct IsSection : std::false_type {};
+template <class F>
+struct IsSection<Section<F>> : std::true_type {};
+template <class T>
+struct IsCustom : std::false_type {};
+template <class F>
+struct IsCustom<Custom<F>> : std::true_type {};
+/// The spec pack is one Section / one Custom.
+template <class... Spec>
+constexpr bool kSection = sizeof...(Spec) == 1 && (IsSection<std::decay_t<Spec>>::value && ...);
+template <class... Spec>
+constexpr bool kCustom = sizeof...(Spec) == 1 && (IsCustom<std::decay_t<Spec>>::value && ...);
+/// An alias field: read only.
+template <class... Spec>
+bool isAlias(const Spec&... spec) {
+  if constexpr (kCustom<Spec...>) {
+    return !(spec.echo && ...);
+  } else {
+    return false;
+  }
+}
 
 std::string formatNumber(double v);
 std::string joinNames(const std::vector<std::string>& names);
@@ -135,12 +187,19 @@ void readValue(const YamlValue& v, E& out, const Names<E>& n, IssueCollector& is
   issues.add(v.issue("one of " + joinNames(spelled), v.describe()));
 }
 
+template <class List>
+void readFieldList(const YamlValue& node, List&& list, IssueCollector& issues);
 template <class P>
 void readFields(const YamlValue& node, P& p, IssueCollector& issues);
 
 template <class T, class... Spec>
 void readAny(const YamlValue& v, T& out, IssueCollector& issues, const Spec&... spec) {
-  if constexpr (Fielded<T>) {
+  if constexpr (kSection<Spec...>) {
+    readFieldList(
+        v, [&](auto&& visit) { (spec.fields(out, visit), ...); }, issues);
+  } else if constexpr (kCustom<Spec...>) {
+    (spec.read(v, out, issues), ...);
+  } else if constexpr (Fielded<T>) {
     readFields(v, out, issues);
   } else if constexpr (IsStringMap<T>::value) {
     if (!v.isMap()) v.fail("a mapping of names to values", v.describe());
@@ -174,30 +233,48 @@ void readValue(const YamlValue& v, T& out, const Check& c, IssueCollector& issue
   out = static_cast<T>(x * c.to_code);
 }
 
-template <class P>
-void readFields(const YamlValue& node, P& p, IssueCollector& issues) {
+/// `list(visitor)` calls the visitor on each field (a struct's `fields`, or a section's).
+template <class List>
+void readFieldList(const YamlValue& node, List&& list, IssueCollector& issues) {
   if (!node.isMap()) node.fail("a mapping of parameters", node.describe());
   std::vector<std::string> known;
-  P::fields(p, [&](const char* key, auto&, const auto&...) { known.emplace_back(key); });
+  list([&](const char* key, auto&, const auto&...) { known.emplace_back(key); });
   rejectUnknown(node, known);
-  P::fields(p, [&](const char* key, auto& field, const auto&... spec) {
+  list([&](const char* key, auto& field, const auto&... spec) {
     if (auto v = node.find(key)) readAny(*v, field, issues, spec...);
   });
+}
+
+template <class P>
+void readFields(const YamlValue& node, P& p, IssueCollector& issues) {
+  readFieldList(
+      node, [&](auto&& visit) { P::fields(p, visit); }, issues);
 }
 
 template <class T, class... Spec>
 nlohmann::json jsonOf(const T& value, const Spec&... spec);
 
+template <class List>
+nlohmann::json jsonFieldList(List&& list) {
+  nlohmann::json out = nlohmann::json::object();
+  list([&](const char* key, const auto& field, const auto&... spec) {
+    if (!isAlias(spec...)) out[key] = jsonOf(field, spec...);
+  });
+  return out;
+}
+
 template <class P>
 nlohmann::json jsonFields(const P& p) {
-  nlohmann::json out = nlohmann::json::object();
-  P::fields(p, [&](const char* key, const auto& field, const auto&... spec) { out[key] = jsonOf(field, spec...); });
-  return out;
+  return jsonFieldList([&](auto&& visit) { P::fields(p, visit); });
 }
 
 template <class T, class... Spec>
 nlohmann::json jsonOf(const T& value, const Spec&... spec) {
-  if constexpr (Fielded<T>) {
+  if constexpr (kSection<Spec...>) {
+    return jsonFieldList([&](auto&& visit) { (spec.fields(value, visit), ...); });
+  } else if constexpr (kCustom<Spec...>) {
+    return jsonOf(value);
+  } else if constexpr (Fielded<T>) {
     return jsonFields(value);
   } else if constexpr (IsStringMap<T>::value) {
     nlohmann::json out = nlohmann::json::object();
@@ -217,12 +294,18 @@ nlohmann::json jsonOf(const T& value, const Spec&... spec) {
   }
 }
 
+template <class List>
+void validateFieldList(List&& list, const std::string& prefix, std::vector<std::string>& bad);
 template <class P>
 void validateFields(const P& p, const std::string& prefix, std::vector<std::string>& bad);
 
 template <class T, class... Spec>
 void validateAny(const T& value, const std::string& key, std::vector<std::string>& bad, const Spec&... spec) {
-  if constexpr (Fielded<T>) {
+  if constexpr (kSection<Spec...>) {
+    validateFieldList([&](auto&& visit) { (spec.fields(value, visit), ...); }, key + ".", bad);
+  } else if constexpr (kCustom<Spec...>) {
+    if (!isAlias(spec...)) validateAny(value, key, bad);
+  } else if constexpr (Fielded<T>) {
     validateFields(value, key + ".", bad);
   } else if constexpr (IsStringMap<T>::value) {
     for (const auto& [k, v] : value) validateAny(v, key + "." + k, bad, spec...);
@@ -238,11 +321,45 @@ void validateAny(const T& value, const std::string& key, std::vector<std::string
   }
 }
 
+template <class List>
+void validateFieldList(List&& list, const std::string& prefix, std::vector<std::string>& bad) {
+  list(
+      [&](const char* key, const auto& field, const auto&... spec) { validateAny(field, prefix + key, bad, spec...); });
+}
+
 template <class P>
 void validateFields(const P& p, const std::string& prefix, std::vector<std::string>& bad) {
-  P::fields(p, [&](const char* key, const auto& field, const auto&... spec) {
-    validateAny(field, prefix + key, bad, spec...);
-  });
+  validateFieldList([&](auto&& visit) { P::fields(p, visit); }, prefix, bad);
+}
+
+template <class List>
+void keyList(List&& list, const std::string& prefix, std::vector<std::string>& out);
+
+/// One specialization per struct (not per caller's lambda): an alias whose field is the struct
+/// itself would otherwise instantiate new visitor types without end.
+template <class P>
+void keyFields(const P& p, const std::string& prefix, std::vector<std::string>& out) {
+  keyList([&](auto&& visit) { P::fields(p, visit); }, prefix, out);
+}
+
+template <class T, class... Spec>
+void keysOf(const T& field, const std::string& key, std::vector<std::string>& out, const Spec&... spec) {
+  if constexpr (kSection<Spec...>) {
+    keyList([&](auto&& visit) { (spec.fields(field, visit), ...); }, key + ".", out);
+  } else if constexpr (Fielded<T>) {
+    if (isAlias(spec...)) {
+      out.push_back(key);
+    } else {
+      keyFields(field, key + ".", out);
+    }
+  } else {
+    out.push_back(key);
+  }
+}
+
+template <class List>
+void keyList(List&& list, const std::string& prefix, std::vector<std::string>& out) {
+  list([&](const char* key, const auto& field, const auto&... spec) { keysOf(field, prefix + key, out, spec...); });
 }
 
 }  // namespace detail
@@ -283,14 +400,7 @@ std::vector<std::string> validate(const P& p) {
 template <Fielded P>
 std::vector<std::string> keys(const P& p = {}) {
   std::vector<std::string> out;
-  P::fields(p, [&](const char* key, const auto& field, const auto&...) {
-    using T = std::decay_t<decltype(field)>;
-    if constexpr (Fielded<T>) {
-      for (const std::string& k : keys(field)) out.push_back(std::string(key) + "." + k);
-    } else {
-      out.emplace_back(key);
-    }
-  });
+  detail::keyFields(p, "", out);
   return out;
 }
 
