@@ -48,6 +48,9 @@ weights:                   # W1..W10 of thesis Fig. 6.15 (a list of 10 in this o
   wrong_side_behind_open: 3      # W8  ... open
   wrong_side_front_narrow: 2     # W9  III: head-on (or being overtaken) on the wrong side, narrow
   wrong_side_front_open: 1       # W10 ... open
+encounter:                 # how a close encounter is classified by the relative heading (metrics, cost model)
+  pass_within_deg: 45      # within this of opposite headings: a head-on pass
+  overtake_within_deg: 45  # within this of equal headings: overtaking; in between: crossing
 crowd:                     # crowd mode: space-time planning among many people (docs/navigation.md)
   enabled: true
   min_people: 4            # visible people within radius_m that switch it on

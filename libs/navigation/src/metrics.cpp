@@ -342,7 +342,7 @@ Metrics computeMetrics(const SimResult& run, const MetricsContext& c) {
   peopleEffect(run, dt, m);
   m.group_intrusions = groupIntrusions(c, robot, people, run.person_radii);
   std::vector<double> lateral;
-  const SocialCostModel model(c.rules, c.encounter);
+  const SocialCostModel model(c.rules, c.encounter.value_or(c.rules.encounter));
   for (std::size_t i = 0; i < people.size(); ++i)
     personEvents(c, model, robot, people[i], run.person_radii[i], m, lateral);
   if (!lateral.empty()) {

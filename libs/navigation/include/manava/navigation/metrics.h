@@ -98,7 +98,7 @@ struct MetricsContext {
   const RuleSet& rules;
   double shortest_length_m = 0.0;
   double resample_dt_s = 0.1;
-  EncounterParams encounter{};
+  std::optional<EncounterParams> encounter{};  ///< overrides rules.encounter
 };
 
 /// Resamples a trajectory at a fixed step by linear interpolation (inactive samples stay inactive).

@@ -21,11 +21,7 @@ class OccupancyGrid;
 /// correctness": only passing and overtaking events have a side convention).
 enum class EncounterKind { kHeadOnPass, kOvertaking, kCrossing };
 
-/// Angle thresholds on the relative heading |robot heading − person heading| in [0°, 180°].
-struct EncounterParams {
-  double pass_within_deg = 45.0;      ///< ≥ 180° − this (near opposite headings): head-on pass
-  double overtake_within_deg = 45.0;  ///< ≤ this (near equal headings): overtaking; between: crossing
-};
+// EncounterParams (the angle thresholds) are in rules.h: rules.yaml `encounter:`.
 
 /// Classifies by relative heading; both boundaries are inclusive (exactly 45° off is a pass /
 /// an overtaking with the defaults).
@@ -44,7 +40,9 @@ struct PassJudgement {
 
 class SocialCostModel {
  public:
-  explicit SocialCostModel(const RuleSet& rules, EncounterParams encounter = {})
+  /// The encounter thresholds of the rule set (rules.yaml `encounter:`).
+  explicit SocialCostModel(const RuleSet& rules) : SocialCostModel(rules, rules.encounter) {}
+  SocialCostModel(const RuleSet& rules, EncounterParams encounter)
       : rules_(rules),
         encounter_(encounter),
         front_cos_(std::cos(deg2rad(rules.proximity.front_cone_deg))),

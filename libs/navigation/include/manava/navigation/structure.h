@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "manava/core/math.h"
+#include "manava/core/params.h"
 #include "manava/navigation/grid_map.h"
 
 namespace manava::navigation {
@@ -27,6 +28,19 @@ struct StructureParams {
   double corridor_parallel_deg = 15.0;  ///< IBLs of one corridor differ by less than this in direction
   double door_probe_m = 1.0;            ///< a door has wide space this far on both sides
   double corner_window_m = 0.25;  ///< half-size of the window that tests an IBL end for a convex (occluding) corner
+
+  /// rules.yaml `structure:` (angles stay in degrees here, so no unit conversion).
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("ic_angle_tolerance_deg", p.ic_angle_tolerance_deg, params::range(0, 90, true));
+    v("voronoi_min_angle_deg", p.voronoi_min_angle_deg, params::range(0, 180, true));
+    v("ibl_spacing_m", p.ibl_spacing_m, params::positive());
+    v("narrow_width_m", p.narrow_width_m, params::positive());
+    v("corridor_min_length_m", p.corridor_min_length_m, params::positive());
+    v("corridor_parallel_deg", p.corridor_parallel_deg, params::range(0, 90, true));
+    v("door_probe_m", p.door_probe_m, params::positive());
+    v("corner_window_m", p.corner_window_m, params::positive());
+  }
 };
 
 /// Distance of every cell to the nearest blocked cell and that cell (the "site").
