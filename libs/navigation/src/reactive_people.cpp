@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "manava/core/file_io.h"
 #include "manava/core/random.h"
 #include "manava/navigation/grid_search.h"
 
@@ -177,6 +178,36 @@ std::vector<CrowdWalker> roomToRoomCrowd(const OccupancyGrid& map, const Structu
     out.push_back(std::move(wk));
   }
   return out;
+}
+
+std::vector<std::string> PeopleParams::validate() const {
+  std::vector<std::string> bad = params::validate(*this);
+  if (yield.stop_gap_m > yield.slow_gap_m)
+    bad.push_back("yield.stop_gap_m: expected a gap <= slow_gap_m (" + params::detail::formatNumber(yield.slow_gap_m) +
+                  "), got " + params::detail::formatNumber(yield.stop_gap_m));
+  return bad;
+}
+
+PeopleParams loadPeopleParams(const std::filesystem::path& path) {
+  const YamlValue doc = loadYamlFile(path);
+  PeopleParams p;
+  if (doc.isNull()) return p;
+  params::readYaml(doc, p);
+  if (p.yield.stop_gap_m > p.yield.slow_gap_m) {
+    const YamlValue y = doc.at("yield");
+    const YamlValue at = y.find("stop_gap_m") ? y.at("stop_gap_m") : y;
+    at.fail("a gap <= slow_gap_m", at.describe());
+  }
+  return p;
+}
+
+const PeopleParams& defaultPeopleParams() {
+  static const PeopleParams p = [] {
+    const auto file = dataDir() / "navigation" / "people.yaml";
+    std::error_code ec;
+    return std::filesystem::exists(file, ec) ? loadPeopleParams(file) : PeopleParams{};
+  }();
+  return p;
 }
 
 }  // namespace manava::navigation

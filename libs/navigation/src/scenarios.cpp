@@ -199,9 +199,11 @@ ScenarioRun runScenario(const Scenario& s, PlannerKind planner, const RuleSet& r
         b = std::make_unique<ScriptedBehaviour>(p.waypoints_M, p.speed_mps, p.start_s);
         break;
       case PersonSpec::Kind::kReplay: b = std::make_unique<ReplayBehaviour>(p.track); break;
-      case PersonSpec::Kind::kYieldingReplay: b = std::make_unique<YieldingReplayBehaviour>(p.track); break;
+      case PersonSpec::Kind::kYieldingReplay:
+        b = std::make_unique<YieldingReplayBehaviour>(p.track, defaultPeopleParams().yield);
+        break;
       case PersonSpec::Kind::kSocialForce: {
-        SocialForceParams sp;
+        SocialForceParams sp = defaultPeopleParams().social_force;
         sp.desired_speed_mps = p.speed_mps;
         b = std::make_unique<SocialForceBehaviour>(p.waypoints_M, sp);
         break;

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "manava/core/params.h"
 #include "manava/navigation/simulator.h"
 
 namespace manava::navigation {
@@ -48,6 +49,21 @@ struct SocialForceParams {
   double wall_range_m = 0.15;
   double noise_mps2 = 0.05;  ///< small seeded random force
   double max_speed_factor = 1.3;
+
+  /// data/navigation/people.yaml `social_force:`.
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("desired_speed_mps", p.desired_speed_mps, params::positive());
+    v("relaxation_s", p.relaxation_s, params::positive());
+    v("person_strength", p.person_strength, params::nonNegative());
+    v("person_range_m", p.person_range_m, params::positive());
+    v("robot_strength", p.robot_strength, params::nonNegative());
+    v("robot_range_m", p.robot_range_m, params::positive());
+    v("wall_strength", p.wall_strength, params::nonNegative());
+    v("wall_range_m", p.wall_range_m, params::positive());
+    v("noise_mps2", p.noise_mps2, params::nonNegative());
+    v("max_speed_factor", p.max_speed_factor, params::atLeast(1));
+  }
 };
 
 class SocialForceBehaviour : public PersonBehaviour {

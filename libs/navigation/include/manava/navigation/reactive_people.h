@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include "manava/navigation/behaviours.h"
@@ -35,7 +37,42 @@ struct YieldParams {
   double block_range_m = 3.0;   ///< ... and at most this far ahead
   double side_step_mps2 = 2.0;  ///< sideways push while blocked: away from the robot (to the right when centred)
   double max_catch_up = 1.3;    ///< the schedule may run up to this fast to catch up afterwards
+
+  /// data/navigation/people.yaml `yield:`; stop_gap_m <= slow_gap_m is PeopleParams::validate()'s.
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("robot_strength", p.robot_strength, params::nonNegative());
+    v("robot_range_m", p.robot_range_m, params::positive());
+    v("robot_radius_m", p.robot_radius_m, params::positive());
+    v("return_gain", p.return_gain, params::nonNegative());
+    v("damping", p.damping, params::nonNegative());
+    v("max_offset_m", p.max_offset_m, params::nonNegative());
+    v("slow_gap_m", p.slow_gap_m, params::nonNegative());
+    v("stop_gap_m", p.stop_gap_m, params::nonNegative());
+    v("pass_margin_m", p.pass_margin_m, params::nonNegative());
+    v("block_range_m", p.block_range_m, params::nonNegative());
+    v("side_step_mps2", p.side_step_mps2, params::nonNegative());
+    v("max_catch_up", p.max_catch_up, params::atLeast(1));
+  }
 };
+
+/// The simulated people's models: data/navigation/people.yaml (every key optional).
+struct PeopleParams {
+  SocialForceParams social_force;
+  YieldParams yield;
+
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("social_force", p.social_force);
+    v("yield", p.yield);
+  }
+  /// params::validate plus stop_gap_m <= slow_gap_m.
+  std::vector<std::string> validate() const;
+};
+/// @throws InputError (file, line, key) for unknown keys, bad values, stop_gap_m > slow_gap_m.
+PeopleParams loadPeopleParams(const std::filesystem::path& path);
+/// The bundled data/navigation/people.yaml (read once), or the built-in defaults when it is absent.
+const PeopleParams& defaultPeopleParams();
 
 class YieldingReplayBehaviour : public PersonBehaviour {
  public:
