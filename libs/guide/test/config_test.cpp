@@ -142,6 +142,49 @@ TEST(GuideParams, DrivingAndTrackingValuesAreReadAndCheckedByKey) {
   EXPECT_DOUBLE_EQ(d.fetch_near_m, GuideParams{}.fetch_near_m);
 }
 
+// One field list (state_machine.h GuideParams::fields) drives the reader, the echo and the checks:
+// the echo of the bundled file, transitions included, reads back to the same parameters.
+TEST(GuideParams, EchoOfTheBundledFileReadsBackToTheSame) {
+  const GuideParams p = defaultGuideParams();
+  const nlohmann::json echo = guideParamsJson(p);
+  EXPECT_DOUBLE_EQ(echo.at("speeds").at("nominal_mps").get<double>(), 0.7);
+  EXPECT_DOUBLE_EQ(echo.at("tracking").at("turn_in_place_deg").get<double>(), 60.0);
+  EXPECT_EQ(echo.at("transitions").size(), p.transitions.size());
+  const GuideParams back = parse(echo.dump());
+  EXPECT_EQ(guideParamsJson(back), echo);
+  EXPECT_TRUE(back.validate().empty());
+  ASSERT_EQ(back.transitions.size(), p.transitions.size());
+  for (std::size_t i = 0; i < p.transitions.size(); ++i) {
+    EXPECT_EQ(back.transitions[i].trigger, p.transitions[i].trigger) << i;
+    EXPECT_EQ(back.transitions[i].reason, p.transitions[i].reason) << i;
+    EXPECT_EQ(back.transitions[i].hold_s, p.transitions[i].hold_s) << i;
+  }
+  // The bundled numbers are the code's defaults, except the transitions and the variance angles
+  // written with 8 digits (2.0943951 for 2π/3).
+  nlohmann::json code = guideParamsJson(GuideParams{});
+  nlohmann::json file = echo;
+  file.erase("transitions");
+  code.erase("transitions");
+  for (auto* j : {&file, &code})
+    for (auto& [name, set] : (*j)["variances"].items()) set.erase("var_angle");
+  EXPECT_EQ(file, code);
+}
+
+TEST(GuideParams, SectionValuesNameKeyAndLine) {
+  EXPECT_THAT(errorOf(edited("  fetch_mps: 0.45 ", "  fetch_mps: 0 ")),
+              HasSubstr(":20:14: key 'speeds.fetch_mps': expected a number > 0, got 0"));
+  EXPECT_THAT(errorOf(edited("  stop_fraction: 0.1 ", "  stop_fraction: 1 ")),
+              HasSubstr("key 'speeds.stop_fraction': expected a number in [0, 1), got 1"));
+  EXPECT_THAT(errorOf(edited("  prediction_step_s: 0.25", "  prediction_step_s: 9")),
+              HasSubstr("key 'reengagement.prediction_step_s': expected a step in [0.01, prediction_horizon_s] s"));
+  EXPECT_THAT(errorOf(edited("  moving_mps: 0.2 ", "  walking_mps: 0.2 ")),
+              HasSubstr("key 'perception.walking_mps': expected one of the keys moving_mps"));
+  GuideParams p = defaultGuideParams();
+  p.thresholds.wait_mass = 0.3;
+  ASSERT_EQ(p.validate().size(), 1u);
+  EXPECT_THAT(p.validate()[0], HasSubstr("keep_mass < wait_mass <= deviate_mass"));
+}
+
 TEST(GuideParams, MissingFileIsAnInputError) { EXPECT_THROW(loadGuideParams("/nonexistent/guide.yaml"), InputError); }
 
 GuideParams tiny() {

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "manava/core/math.h"
+#include "manava/core/params.h"
 #include "manava/navigation/people.h"
 
 namespace manava::guide {
@@ -23,6 +24,14 @@ struct VarianceSet {
   double var_y = 1.75;
   double var_angle = 2.0 * kPi / 3.0;
   double var_speed = 1.0;
+
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("var_x", p.var_x, params::positive());
+    v("var_y", p.var_y, params::positive());
+    v("var_angle", p.var_angle, params::positive());
+    v("var_speed", p.var_speed, params::positive());
+  }
 };
 
 /// The named variance sets of the guide (spec §11.4, §11.9), loaded from data/guide/guide.yaml.
@@ -33,6 +42,15 @@ struct VarianceSets {
   VarianceSet passing{2.5, 1.25, 5.0 * kPi / 6.0,
                       1.0};  ///< person passing the other way (angle: thesis; distances tightened: ours)
   VarianceSet meeting{3.5, 1.75, 2.0 * kPi / 3.0, 1.0};  ///< P(P_meet), 3-D (speed unused; spec §11.9 INTERP)
+
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("mentor", p.mentor);
+    v("narrow", p.narrow);
+    v("resume", p.resume);
+    v("passing", p.passing);
+    v("meeting", p.meeting);
+  }
 };
 
 /// The robot as seen from the person, and the two parts of the squared Mahalanobis distance.
@@ -84,6 +102,17 @@ struct BeliefThresholds {
   double deviate() const { return chiSquaredQuantile(deviate_mass, 4); }
   double passing() const { return chiSquaredQuantile(passing_mass, 4); }
   double meeting() const { return chiSquaredQuantile(meeting_mass, 3); }
+
+  /// Masses in (0, 1); keep < wait <= deviate is GuideParams::validate()'s.
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    const params::Check mass = params::range(0, 1, true, true);
+    v("keep_mass", p.keep_mass, mass);
+    v("wait_mass", p.wait_mass, mass);
+    v("deviate_mass", p.deviate_mass, mass);
+    v("passing_mass", p.passing_mass, mass);
+    v("meeting_mass", p.meeting_mass, mass);
+  }
 };
 
 Band classify(double distance2, const BeliefThresholds& t);

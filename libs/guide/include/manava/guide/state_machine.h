@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "manava/core/params.h"
 #include "manava/core/yaml_input.h"
 #include "manava/guide/belief.h"
 #include "manava/navigation/path_tracker.h"
@@ -98,10 +99,58 @@ struct GuideParams {
                                          .approach_speed_per_m = 1.0,
                                          .approach_min_mps = 0.15,
                                          .stop_within_m = 0.05};
-  std::vector<Transition> transitions;
+  std::vector<Transition> transitions;  ///< a list: read by guideParamsFromYaml, echoed by guideParamsJson
 
   /// Transitions leaving `s`, in file order.
   std::vector<const Transition*> from(GuideState s) const;
+
+  /// guide.yaml's sections over the fields above (one list for the reader, the echo, the checks).
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("variances", p.variances);
+    v("thresholds", p.thresholds);
+    v("speeds", p, params::section([](auto& p, auto&& v) {
+        v("nominal_mps", p.nominal_speed_mps, params::positive());
+        v("deviate_mps", p.deviate_speed_mps, params::positive());
+        v("fetch_mps", p.fetch_speed_mps, params::positive());
+        v("stop_fraction", p.stop_speed_fraction, params::halfOpen(params::fraction()));
+      }));
+    v("perception", p, params::section([](auto& p, auto&& v) {
+        v("moving_mps", p.moving_mps, params::positive());
+        v("closing_mps", p.closing_mps, params::nonNegative());
+        v("narrow_clearance_m", p.narrow_clearance_m, params::nonNegative());
+        v("passing_heading_deg", p.passing_heading_deg, params::range(0, 180, true));
+        v("passing_lateral_m", p.passing_lateral_m, params::positive());
+        v("fov_half_deg", p.fov_half_deg, params::range(0, 180, true));
+        v("trend_window_s", p.trend_window_s, params::positive());
+      }));
+    // Bounded work: predictions cost horizon / step steps per decision.
+    v("reengagement", p, params::section([](auto& p, auto&& v) {
+        v("prediction_horizon_s", p.prediction_horizon_s, params::range(0, 60, true));
+        v("prediction_step_s", p.prediction_step_s, params::between(0.01, 60));
+        v("side_offset_m", p.side_offset_m, params::positive());
+        v("side_ahead_m", p.side_ahead_m);
+        v("front_offset_m", p.front_offset_m, params::positive());
+        v("exit_offset_m", p.exit_offset_m, params::positive());
+        v("with_person_m", p.with_person_m, params::positive());
+        v("side_dead_band_m", p.side_dead_band_m, params::nonNegative());
+        v("goal_ahead_deg", p.goal_ahead_deg, params::between(0, 180));
+        v("chord_check_from_m", p.chord_check_from_m, params::nonNegative());
+        v("chord_clearance_m", p.chord_clearance_m, params::nonNegative());
+      }));
+    v("search", p,
+      params::section([](auto& p, auto&& v) { v("last_seen_radius_m", p.last_seen_radius_m, params::positive()); }));
+    v("driving", p, params::section([](auto& p, auto&& v) {
+        v("fetch_near_m", p.fetch_near_m, params::nonNegative());
+        v("in_the_way_cos", p.in_the_way_cos, params::between(-1, 1));
+        v("in_the_way_gap_m", p.in_the_way_gap_m, params::nonNegative());
+        v("chase_stop_m", p.chase_stop_m, params::nonNegative());
+      }));
+    v("tracking", p.tracking);
+  }
+  /// params::validate plus the relations: keep_mass < wait_mass <= deviate_mass, and
+  /// prediction_step_s <= prediction_horizon_s.
+  std::vector<std::string> validate() const;
 };
 
 /// Strict loading: unknown keys, bad numbers, unknown states/triggers, a state without any way
@@ -110,6 +159,8 @@ GuideParams guideParamsFromYaml(const YamlValue& doc);
 GuideParams loadGuideParams(const std::filesystem::path& path);
 /// The bundled data/guide/guide.yaml.
 GuideParams defaultGuideParams();
+/// Every field under its guide.yaml key (params::toJson) plus `transitions`: reads back as a guide.yaml.
+nlohmann::json guideParamsJson(const GuideParams& p);
 
 /// Values of every trigger this cycle.
 struct TriggerValues {
