@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "manava/core/error.h"
+#include "manava/world/agent_model.h"
 #include "manava/world/scene.h"
 #include "test_scenes.h"
 
@@ -96,6 +98,33 @@ TEST(RayCaster, UpdateEntityMovesItsGeometry) {
   ASSERT_TRUE(moved.hit());
   EXPECT_EQ(s.entity(moved.entity).name, "small_box");
   EXPECT_NEAR(moved.t, 0.8f, 1e-4f);
+}
+
+// The world's two parameter structs on the params facility (strict reader, echo, range checks).
+TEST(WorldParams, RayCasterAndHumanParamsReadEchoAndCheck) {
+  RayCasterParams rp;
+  params::readYaml(parseYamlString("curve_segments: 48\n", "raycast.yaml"), rp);
+  EXPECT_EQ(rp.curve_segments, 48);
+  EXPECT_EQ(rp.threads, 1);
+  EXPECT_EQ(params::toJson(rp).dump(), R"({"curve_segments":48,"threads":1})");
+  try {
+    params::readYaml(parseYamlString("curve_segments: 2\nthread: 4\n", "raycast.yaml"), rp);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("raycast.yaml:2:1: key 'thread'"), std::string::npos) << e.what();
+  }
+  rp.threads = 0;
+  ASSERT_EQ(params::validate(rp).size(), 1u);
+  EXPECT_EQ(params::validate(rp)[0], "threads: expected an integer in [1, 256], got 0");
+  // The human's stature: the same 1.0 .. 2.3 m that makeHumanModel and the scene loader accept.
+  EXPECT_TRUE(params::validate(HumanParams{1.0}).empty());
+  EXPECT_TRUE(params::validate(HumanParams{2.3}).empty());
+  EXPECT_FALSE(params::validate(HumanParams{2.31}).empty());
+  EXPECT_THROW(makeHumanModel(HumanParams{2.31}), std::invalid_argument);
+  HumanParams hp;
+  params::readYaml(parseYamlString("height: 1.6\n", "human.yaml"), hp);
+  EXPECT_DOUBLE_EQ(hp.height, 1.6);
+  EXPECT_EQ(makeHumanModel(hp)->name, makeHumanModel(HumanParams{1.6})->name);
 }
 
 }  // namespace

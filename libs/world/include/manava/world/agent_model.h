@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "manava/core/params.h"
 #include "manava/world/kinematics.h"
 
 namespace manava::world {
@@ -55,7 +56,12 @@ struct AgentModel {
 
 /// Parameters of the built-in human.
 struct HumanParams {
-  double height = 1.75;  ///< stature (m), 1.0 .. 2.3
+  double height = 1.75;  ///< stature (m), 1.0 .. 2.3 (a scene's human `height:`)
+
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("height", p.height, params::between(1.0, 2.3));
+  }
 };
 
 /// The built-in parametric human: segment lengths scaled from stature, joint limits of an adult.

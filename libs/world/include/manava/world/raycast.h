@@ -10,6 +10,7 @@
 
 #include "manava/core/ids.h"
 #include "manava/core/math.h"
+#include "manava/core/params.h"
 
 namespace manava::world {
 
@@ -34,6 +35,12 @@ struct RayHit {
 struct RayCasterParams {
   int curve_segments = 16;  ///< tessellation of cylinders and spheres around their axis
   int threads = 1;          ///< Embree build threads (1: the single-core budget of the benchmarks)
+
+  template <class Self, class V>
+  static void fields(Self& p, V&& v) {
+    v("curve_segments", p.curve_segments, params::between(3, 1024));
+    v("threads", p.threads, params::between(1, 256));
+  }
 };
 
 /// A BVH over every body of a Scene. Holds no reference to the scene after construction; call
