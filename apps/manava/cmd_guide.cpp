@@ -81,8 +81,10 @@ Runner setupGuide(CLI::App& sub) {
     const guide::GuideRun run = guide::runGuide(sc, *kind, o->seed, params, rules);
     if (!o->svg.empty()) writeFileAtomic(o->svg, guide::guideRunSvg(run, sc.map));
     if (o->json) {
-      std::printf("%s\n",
-                  finishJsonDocument(nlohmann::json::parse(guide::guideRunJson(run)), "guide", o->no_timings).c_str());
+      nlohmann::json j = nlohmann::json::parse(guide::guideRunJson(run));
+      j["params"] = guide::guideParamsJson(params);  // --params FILE takes it back
+      j["rules"] = manava::params::toJson(rules);
+      std::printf("%s\n", finishJsonDocument(std::move(j), "guide", o->no_timings).c_str());
       return 0;
     }
     std::printf("%s guiding '%s' on %s (seed %llu)\n", guide::toString(run.kind), o->person.c_str(), o->map.c_str(),

@@ -149,6 +149,7 @@ MANAVA_COMMAND(
         j["planner"] = o->planner;
         j["relaxed_rules"] = relaxed;
         j["params"] = manava::params::toJson(cparams);
+        j["rules"] = manava::params::toJson(rules);  // --rules FILE takes it back
         j["plan_status"] = r.plans.empty() ? "none" : std::string(manava::toString(r.plans.front().status));
         j["seed"] = o->seed;
         j["path"] = nlohmann::json::array();
