@@ -208,12 +208,11 @@ std::shared_ptr<const TriMesh> loadMesh(const std::filesystem::path& path, const
   if (!ec && bytes > kMaxInputFileBytes)
     refuse("a mesh file of at most " + std::to_string(kMaxInputFileBytes) + " bytes", std::to_string(bytes) + " bytes");
   if (!ec) {
-    if (auto mismatch = detail::meshHeaderMismatch(path, bytes))
-      refuse("a mesh whose declared sizes fit the file", *mismatch);
+    if (auto problem = detail::meshHeaderMismatch(path, bytes)) refuse(problem->expected, problem->got);
   }
   Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  const aiScene* scene = importer.ReadFile(file, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                                     aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
   if (!scene || !scene->mRootNode) {
     const std::string why = importer.GetErrorString();
     refuse("a readable mesh file (OBJ, STL, DAE, ...)",

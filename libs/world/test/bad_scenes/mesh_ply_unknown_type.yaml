@@ -1,4 +1,4 @@
-# expect-contains: expected a mesh whose declared sizes fit the file, got 'meshes/ply_unknown_type.ply': property type 'i*t'
+# expect-contains: got 'meshes/ply_unknown_type.ply': header line 8: 'property list uchar i*t vertex_indices?end_header' holding the byte 0x0b
 # Fuzz finding (issue 10): Assimp kept reading a PLY whose list type was a mutated "int".
 name: x
 objects:
