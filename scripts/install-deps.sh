@@ -4,7 +4,7 @@
 set -euo pipefail
 pkgs=(
   build-essential cmake ninja-build ccache pkg-config clang-format
-  libeigen3-dev libfcl-dev libccd-dev liburdfdom-dev liburdfdom-headers-dev liborocos-kdl-dev
+  libeigen3-dev libfcl-dev libccd-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev liborocos-kdl-dev
   libqhull-dev libassimp-dev libembree-dev libtbb-dev libyaml-cpp-dev nlohmann-json3-dev
   libcli11-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   libompl-dev libnlopt-cxx-dev libcpp-httplib-dev

@@ -2,7 +2,7 @@ file(GLOB WORLD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 manava_library(world
   SOURCES ${WORLD_SOURCES}
   PUBLIC_DEPS manava::core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS fmt::fmt ${urdfdom_TARGETS} orocos-kdl fcl Qhull::qhull_r assimp::assimp embree nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS fmt::fmt ${urdfdom_TARGETS} tinyxml orocos-kdl fcl Qhull::qhull_r assimp::assimp embree nlohmann_json::nlohmann_json)
 target_include_directories(manava_world PRIVATE ${urdfdom_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
 
 file(GLOB WORLD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)

@@ -1,12 +1,14 @@
 // URDF -> KinematicModel through urdfdom: joints, limits and collision geometry (primitives and
 // meshes, package:// names resolved under the caller's mesh directory).
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -155,9 +157,59 @@ JointType convertJointType(const urdf::Joint& j, const std::string& source) {
   fail(source, "joint '" + j.name + "'", "type revolute, continuous, prismatic or fixed", "an unknown type");
 }
 
+/// A cycle among the joints' parent -> child links, found in the XML before urdfdom reads it:
+/// urdfdom links every joint's parent and child before it looks for the root, and when a cycle
+/// leaves no single root, urdf::parseURDF returns null with the links of the cycle owning each
+/// other (child_links holds shared pointers): a leak inside urdfdom (fuzz_urdf). A cycle with a root
+/// comes back and is unlinked below; one without cannot be reached, so no cycle is given to urdfdom.
+/// Returns the link where the cycle closes; nullopt for a tree or XML that urdfdom will refuse.
+std::optional<std::string> jointCycleLink(const std::string& urdf_xml) {
+  TiXmlDocument doc;
+  doc.Parse(urdf_xml.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (!robot) return std::nullopt;
+  std::map<std::string, std::vector<std::string>> children;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* p = parent ? parent->Attribute("link") : nullptr;
+    const char* c = child ? child->Attribute("link") : nullptr;
+    if (p && c) children[p].push_back(c);
+  }
+  // Depth-first colouring: a link met again while it is on the current path closes a cycle.
+  enum class Mark { OnPath, Done };
+  std::map<std::string, Mark> mark;
+  for (const auto& start : children) {
+    if (mark.count(start.first)) continue;
+    std::vector<std::pair<std::string, std::size_t>> path{{start.first, 0}};
+    mark[start.first] = Mark::OnPath;
+    while (!path.empty()) {
+      auto& [link, next] = path.back();
+      const auto it = children.find(link);
+      if (it == children.end() || next >= it->second.size()) {
+        mark[link] = Mark::Done;
+        path.pop_back();
+        continue;
+      }
+      const std::string child = it->second[next++];
+      const auto m = mark.find(child);
+      if (m != mark.end() && m->second == Mark::OnPath) return child;
+      if (m == mark.end()) {
+        mark[child] = Mark::OnPath;
+        path.emplace_back(child, 0);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 KinematicModel modelFromUrdf(const std::string& urdf_xml, const std::string& source, const fs::path& mesh_base) {
+  if (const auto link = jointCycleLink(urdf_xml)) {
+    fail(source, "link '" + *link + "'", "a kinematic tree (each link the child of one joint, no cycles)",
+         "joints whose parent and child links form a cycle through '" + *link + "'");
+  }
   urdf::ModelInterfaceSharedPtr urdf_model;
   std::string parse_errors;
   {

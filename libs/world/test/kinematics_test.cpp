@@ -22,6 +22,7 @@ namespace manava::world {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 namespace fs = std::filesystem;
 
 constexpr double kTol = 1e-9;
@@ -378,6 +379,29 @@ TEST(UrdfErrorTest, MalformedDocumentsNameTheFileAndWhatWasExpected) {
   const std::string unknown_child = urdfErrorOf(R"(<robot name="r"><link name="a"/>
       <joint name="j" type="fixed"><parent link="a"/><child link="ghost"/></joint></robot>)");
   EXPECT_THAT(unknown_child, HasSubstr("broken.urdf"));
+
+  // Joint cycles, with a root and without one (fuzz_urdf: urdfdom leaked the links of a rootless
+  // cycle, which it builds and then drops; LeakSanitizer checks this test under scripts/test-asan.sh).
+  const std::string kCycleExpected = "expected a kinematic tree (each link the child of one joint, no cycles)";
+  const std::string rootless = urdfErrorOf(R"(<robot name="r"><link name="a"/><link name="b"/>
+      <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+      <joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint></robot>)");
+  EXPECT_THAT(rootless, HasSubstr(kCycleExpected));
+  EXPECT_THAT(rootless, HasSubstr("form a cycle through 'a'"));
+  const std::string rooted = urdfErrorOf(R"(<robot name="r"><link name="base"/><link name="a"/><link name="b"/>
+      <joint name="ba" type="fixed"><parent link="base"/><child link="a"/></joint>
+      <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+      <joint name="b_a" type="fixed"><parent link="b"/><child link="a"/></joint></robot>)");
+  EXPECT_THAT(rooted, HasSubstr(kCycleExpected));
+  EXPECT_THAT(rooted, HasSubstr("form a cycle through 'a'"));
+  EXPECT_THAT(urdfErrorOf(R"(<robot name="r"><link name="a"/>
+      <joint name="aa" type="fixed"><parent link="a"/><child link="a"/></joint></robot>)"),
+              HasSubstr(kCycleExpected));
+  // Two joints onto one child without a cycle are not a cycle (urdfdom names that fault itself).
+  EXPECT_THAT(urdfErrorOf(R"(<robot name="r"><link name="a"/><link name="b"/><link name="c"/>
+      <joint name="ac" type="fixed"><parent link="a"/><child link="c"/></joint>
+      <joint name="bc" type="fixed"><parent link="b"/><child link="c"/></joint></robot>)"),
+              Not(HasSubstr("cycle")));
 
   const std::string floating = urdfErrorOf(R"(<robot name="r"><link name="a"/><link name="b"/>
       <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint></robot>)");
