@@ -21,6 +21,8 @@ jobs="${MANAVA_JOBS:-$(nproc)}"
 "$root/scripts/asan-configure.sh"
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:allocator_may_return_null=1"
+# Leaks inside Assimp's importers (not manava's): see fuzz/lsan.supp for why and how narrow.
+export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 status=0
 if [ "$mode" = "replay" ]; then

@@ -10,6 +10,8 @@ build="$root/build-asan"
 jobs="${MANAVA_JOBS:-$(nproc)}"
 "$root/scripts/asan-configure.sh"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+# Leaks inside Assimp's importers (not manava's): see fuzz/lsan.supp for why and how narrow.
+export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 if [ -n "${MANAVA_ASAN_TESTS:-}" ]; then
   extra=""
