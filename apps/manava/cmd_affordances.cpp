@@ -191,7 +191,8 @@ Runner setupAffordances(CLI::App& sub) {
   sub.add_option("--object", *object, "object of the task(s) (maps grow/shrink by its size)");
   sub.add_option("--agent", *agent, "list this agent's agent-object, object-agent and agent-location affordances");
   sub.add_option("--max-effort", *max_effort, "AGENT=LEVEL cap (repeatable; overrides the scene's max_effort)");
-  sub.add_option("--criterion", *criterion, "effort loop: balance, min-target (default) or min-performer");
+  CLI::Option* criterion_opt =
+      sub.add_option("--criterion", *criterion, "effort loop: balance, min-target (default) or min-performer");
   sub.add_flag("--facts", *facts, "every agent's affordance facts (canTake, canGive…; docs/affordance.md \"Facts\")");
   sub.add_flag("--json", *json, "JSON output (docs/affordance.md)");
   return [=]() {
@@ -203,6 +204,16 @@ Runner setupAffordances(CLI::App& sub) {
                                   modes ? "more than one" : "none"});
     if (!task->empty() && (performer->empty() || target->empty()))
       throw InputError(InputIssue{{*file, 0, 0}, "--performer/--target", "both with --task", "missing"});
+    // Options of --task alone are refused elsewhere rather than silently ignored.
+    if (task->empty()) {
+      const std::string mode = *facts ? "--facts" : "--agent";
+      const std::pair<const char*, bool> task_only[] = {{"--performer", !performer->empty()},
+                                                        {"--target", !target->empty()},
+                                                        {"--max-effort", !max_effort->empty()},
+                                                        {"--criterion", criterion_opt->count() > 0}};
+      for (const auto& [name, given] : task_only)
+        if (given) throw InputError(InputIssue{{*file, 0, 0}, name, "an option of --task only", "it with " + mode});
+    }
     affordance::AffordanceLayerParams lp = affordance::dataLayerParams(dataDir());
     if (!params_file->empty()) lp = affordance::loadLayerParams(*params_file, std::move(lp));
     const world::Scene scene = world::loadScene(*file);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cli_checks.h"
 #include "command.h"
 #include "manava/situation/assessor.h"
 #include "manava/situation/report.h"
@@ -25,7 +26,8 @@ Runner setupFacts(CLI::App& sub) {
   sub.add_option("--params", *params_file, "situation parameters YAML (keys: data/situation/situation.yaml)");
   sub.add_option("--stream", *stream, "world-state stream (JSON Lines) to replay");
   sub.add_option("--owner", *owner, "only this point of view: robot (ground truth) or an agent's beliefs");
-  sub.add_option("--at", *at, "report the facts that held at time T (s) instead of the end");
+  sub.add_option("--at", *at, "report the facts that held at time T (s) instead of the end")
+      ->check(finiteIn(-1e12, 1e12));  // NaN used to pass as "not given"; 1e12 s also covers epoch times
   sub.add_flag("--json", *json, "JSON output: facts[], changes[], events[], divergences[], params");
   return [=]() {
     const situation::SituationParams params =

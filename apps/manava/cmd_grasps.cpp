@@ -5,6 +5,7 @@
 
 #include "command.h"
 #include "manava/affordance/report.h"
+#include "manava/core/file_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/world/scene_loader.h"
 
@@ -23,6 +24,9 @@ Runner setupGrasps(CLI::App& sub) {
   sub.add_option("--cache", *cache, "cache directory (default: $MANAVA_CACHE_DIR or <build>/cache/objects)");
   sub.add_flag("--json", *json, "JSON output (docs/affordance.md)");
   return [=]() {
+    // A cache named on the command line is checked before the grasps are computed (the default
+    // one is created as needed).
+    if (!cache->empty()) checkOutputDir(*cache, "--cache");
     const world::Scene scene = world::loadScene(*file);
     const auto id = scene.findEntity(*object);
     if (!id || scene.entity(*id).kind == world::EntityKind::Agent)

@@ -3,7 +3,9 @@
 // (thesis ch. 7). Keys: docs/manipulation.md.
 #include <cstdio>
 
+#include "cli_checks.h"
 #include "command.h"
+#include "manava/core/file_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/manipulation/plan_json.h"
 #include "manava/world/scene_loader.h"
@@ -34,8 +36,11 @@ Runner setupPlan(CLI::App& sub) {
   sub.add_option("--performer", *performer, "robot id")->required();
   sub.add_option("--target", *target, "human id")->required();
   sub.add_option("--max-human-effort", *cap, "cap on the human's effort (a see or reach level name, e.g. Arm_Torso)");
-  sub.add_option("--deadline-ms", *deadline, "planning deadline (ms, > 0)")->capture_default_str();
-  sub.add_option("--seed", *seed, "seed (same seed, same plan)")->capture_default_str();
+  // At most an hour: a deadline of 1e300 ms overflowed the clock and ended the search at once.
+  sub.add_option("--deadline-ms", *deadline, "planning deadline (ms, > 0, at most an hour)")
+      ->check(finiteAbove(0, 3600e3))
+      ->capture_default_str();
+  sub.add_option("--seed", *seed, "seed (same seed, same plan)")->check(seedValue())->capture_default_str();
   sub.add_flag("--json", *json, "JSON output (keys in docs/manipulation.md)");
   sub.add_option("--out", *out, "write the plan JSON for the viewer (atomically)");
   sub.add_option("--params", *params_file,
@@ -45,6 +50,7 @@ Runner setupPlan(CLI::App& sub) {
     const auto t = taskFromName(*task);
     if (!t) throw badOption(*file, "--task", "show, give, make-accessible, hide, put-away or hide-away", *task);
     if (!(*deadline > 0)) throw badOption(*file, "--deadline-ms", "a number > 0", std::to_string(*deadline));
+    if (!out->empty()) checkOutputFile(*out, "--out");  // before any work, as every --out
     // Bad parameters fail before the scene and maps are built (file, line, key, expected, got).
     const PlannerParams params = params_file->empty()
                                      ? defaultPlannerParams()

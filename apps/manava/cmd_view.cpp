@@ -7,6 +7,7 @@
 
 #include "command.h"
 #include "manava/core/error.h"
+#include "manava/core/file_checks.h"
 #include "manava/core/file_io.h"
 #include "manava/navigation/grid_map.h"
 #include "manava/navigation/rules.h"
@@ -84,6 +85,7 @@ Runner setupView(CLI::App& sub) {
     // Before the libraries start worker threads: a stop signal must reach the server's waiter,
     // not end the process from a pool thread (it waits, pending, while the document is built).
     if (o->html.empty()) viewer::blockStopSignals();
+    if (!o->html.empty()) checkOutputFile(o->html, "--html");  // before the document is built
     const nlohmann::json view = viewDocument(*o);
     if (!o->html.empty()) {
       writeFileAtomic(o->html, viewer::selfContainedHtml(view, view["title"].get<std::string>()));

@@ -125,7 +125,14 @@ std::vector<WorldFrame> parseWorldStream(const std::string& text, const std::str
 }
 
 std::vector<WorldFrame> loadWorldStream(const std::filesystem::path& file) {
-  return parseWorldStream(readTextFile(file), file.string());
+  const std::string text = readTextFile(file);
+  std::vector<WorldFrame> frames = parseWorldStream(text, file.string());
+  // A stream file without frames is a mistake (the wrong file, /dev/null's copy), not a replay of
+  // nothing: `facts` and `perspective --stream` used to report the scene as if it had played.
+  if (frames.empty())
+    bad(file.string(), 0, "", "a world-state stream of at least one frame (one JSON object per line)",
+        text.empty() ? "an empty file" : "only blank lines");
+  return frames;
 }
 
 void validateWorldStream(const Scene& scene, const std::vector<WorldFrame>& frames, const std::string& stream_name) {
