@@ -84,12 +84,14 @@ class BadInputCorpus : public ::testing::Test {
     return replaceAll(r, "@TMP@", tmp_.string());
   }
 
-  /// Whether this build has the subcommand (layers can be left out).
+  /// Whether this build has the subcommand (layers can be left out: the sanitizer build of CI has
+  /// core, world, navigation and guide only). Unknown words ("foo") are cases of their own.
   bool hasCommand(const std::string& args) {
     const std::string word = args.substr(0, args.find(' '));
-    if (word != "navigate" && word != "guide" && word != "perspective" && word != "bench") return true;
+    if (word == "foo" || word == "help") return true;
     std::string probe = word;
     if (word == "bench") probe = args.substr(0, args.find(' ', 6));
+    if (probe == "bench bogus") return true;
     auto it = has_.find(probe);
     if (it == has_.end()) it = has_.emplace(probe, runIn(tmp_, probe + " --help").code == 0).first;
     return it->second;
@@ -235,6 +237,7 @@ std::string differingSections(const std::string& a, const std::string& b) {
 }
 
 TEST_F(BadInputCorpus, DemoWithoutTimingsIsByteIdenticalAcrossRuns) {
+  if (!hasCommand("demo")) GTEST_SKIP() << "this build has no demo (layers left out)";
   const std::string a = stdoutOf(tmp_, "demo --json --no-timings --out " + (tmp_ / "d1").string());
   const std::string b = stdoutOf(tmp_, "demo --json --no-timings --out " + (tmp_ / "d2").string());
   ASSERT_FALSE(a.empty());
