@@ -30,6 +30,7 @@ structure:
   corridor_parallel_deg: 15
   door_probe_m: 1.0
   corner_window_m: 0.25
+  coarse_cell_m: 0.2         # coarse-to-fine search cell (a speed device, not in the thesis)
 s1_fraction: 0.75          # middle of the right half of the IBL
 s4_clearance_m: 1.2        # keep the personal-space front distance from occluding corners
 pass_margin_m: 0.15
