@@ -7,20 +7,13 @@
 #include "manava/core/error.h"
 #include "manava/core/file_io.h"
 #include "manava/navigation/reactive_people.h"
+#include "rules_text.h"
 
 namespace manava::navigation {
 namespace {
 
-RuleSet parse(const std::string& text) { return ruleSetFromYaml(parseYamlString(text, "rules.yaml")); }
-
-std::string errorOf(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::parseRules;
+using test::rulesErrorOf;
 
 TEST(Rules, BundledCrowdBlockMatchesTheCodeDefaults) {
   const RuleSet bundled = defaultRuleSet();
@@ -37,7 +30,7 @@ TEST(Rules, BundledCrowdBlockMatchesTheCodeDefaults) {
 }
 
 TEST(Rules, CrowdBlockIsRead) {
-  const RuleSet r = parse("crowd:\n  enabled: false\n  min_people: 6\n  exit_people: 3\n  wrong_side_cost: 0\n");
+  const RuleSet r = parseRules("crowd:\n  enabled: false\n  min_people: 6\n  exit_people: 3\n  wrong_side_cost: 0\n");
   EXPECT_FALSE(r.crowd.enabled);
   EXPECT_EQ(r.crowd.min_people, 6);
   EXPECT_EQ(r.crowd.exit_people, 3);
@@ -46,14 +39,14 @@ TEST(Rules, CrowdBlockIsRead) {
 }
 
 TEST(Rules, BadCrowdValuesNameTheirKey) {
-  const std::string hysteresis = errorOf("crowd:\n  min_people: 3\n  exit_people: 5\n");
+  const std::string hysteresis = rulesErrorOf("crowd:\n  min_people: 3\n  exit_people: 5\n");
   EXPECT_NE(hysteresis.find("exit_people"), std::string::npos) << hysteresis;
   EXPECT_NE(hysteresis.find("[0, min_people]"), std::string::npos) << hysteresis;
-  const std::string none = errorOf("crowd:\n  min_people: 0\n");
+  const std::string none = rulesErrorOf("crowd:\n  min_people: 0\n");
   EXPECT_NE(none.find("min_people"), std::string::npos) << none;
-  const std::string unknown = errorOf("crowd:\n  min_peple: 3\n");
+  const std::string unknown = rulesErrorOf("crowd:\n  min_peple: 3\n");
   EXPECT_NE(unknown.find("min_peple"), std::string::npos) << unknown;
-  const std::string negative = errorOf("crowd:\n  radius_m: -1\n");
+  const std::string negative = rulesErrorOf("crowd:\n  radius_m: -1\n");
   EXPECT_NE(negative.find("radius_m"), std::string::npos) << negative;
 }
 
@@ -69,7 +62,7 @@ TEST(Rules, BundledFileEqualsTheCodeDefaultsFieldByField) {
 }
 
 TEST(Rules, EchoReadsBackToTheSameRuleSet) {
-  RuleSet r = parse(
+  RuleSet r = parseRules(
       "traffic_side: left\nrules: {S2: false}\nrobot: {radius_m: 0.25}\nproximity:\n  personal: {side_m: 0.9, right_m: "
       "1.1}\n"
       "groups: {link_distance_m: 1.5}\nstructure: {narrow_width_m: 2.0}\nweights: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n"
@@ -83,7 +76,7 @@ TEST(Rules, EchoReadsBackToTheSameRuleSet) {
   EXPECT_DOUBLE_EQ(r.structure.narrow_width_m, 2.0);
   const nlohmann::json echo = params::toJson(r);
   EXPECT_FALSE(echo.at("proximity").at("personal").contains("side_m"));
-  const RuleSet back = parse(echo.dump());
+  const RuleSet back = parseRules(echo.dump());
   EXPECT_EQ(params::toJson(back), echo);
   EXPECT_TRUE(back.validate().empty());
   r.robot.nominal_speed_mps = 2.0;
@@ -95,25 +88,26 @@ TEST(Rules, EchoReadsBackToTheSameRuleSet) {
 }
 
 TEST(Rules, EveryPartNamesKeyAndLine) {
-  EXPECT_EQ(errorOf("robot:\n  radius_m: 0\n"), "rules.yaml:2:13: key 'robot.radius_m': expected a number > 0, got 0");
+  EXPECT_EQ(rulesErrorOf("robot:\n  radius_m: 0\n"),
+            "rules.yaml:2:13: key 'robot.radius_m': expected a number > 0, got 0");
   EXPECT_EQ(
-      errorOf("proximity:\n  social: {front_m: 3, sides_m: 1}\n"),
+      rulesErrorOf("proximity:\n  social: {front_m: 3, sides_m: 1}\n"),
       "rules.yaml:2:24: key 'proximity.social.sides_m': expected one of the keys front_m, back_m, side_m, left_m, "
       "right_m, got unknown key 'sides_m'");
-  EXPECT_EQ(errorOf("proximity:\n  front_cone_deg: 95\n"),
+  EXPECT_EQ(rulesErrorOf("proximity:\n  front_cone_deg: 95\n"),
             "rules.yaml:2:19: key 'proximity.front_cone_deg': expected a number in (0, 90], got 95");
-  EXPECT_EQ(errorOf("groups:\n  moving_speed_mps: -0.2\n"),
+  EXPECT_EQ(rulesErrorOf("groups:\n  moving_speed_mps: -0.2\n"),
             "rules.yaml:2:21: key 'groups.moving_speed_mps': expected a number > 0, got -0.2");
-  EXPECT_EQ(errorOf("structure:\n  corridor_parallel_deg: 120\n"),
+  EXPECT_EQ(rulesErrorOf("structure:\n  corridor_parallel_deg: 120\n"),
             "rules.yaml:2:26: key 'structure.corridor_parallel_deg': expected a number in (0, 90], got 120");
-  EXPECT_EQ(errorOf("encounter:\n  overtake_within_deg: 100\n"),
+  EXPECT_EQ(rulesErrorOf("encounter:\n  overtake_within_deg: 100\n"),
             "rules.yaml:2:24: key 'encounter.overtake_within_deg': expected a number in [0, 90], got 100");
-  EXPECT_EQ(errorOf("robot:\n  nominal_speed_mps: 1.5\n"),
+  EXPECT_EQ(rulesErrorOf("robot:\n  nominal_speed_mps: 1.5\n"),
             "rules.yaml:2:22: key 'robot.nominal_speed_mps': expected a speed <= max_speed_mps, got '1.5'");
-  EXPECT_EQ(errorOf("max_static_iterations: 0\n"),
+  EXPECT_EQ(rulesErrorOf("max_static_iterations: 0\n"),
             "rules.yaml:1:24: key 'max_static_iterations': expected an integer >= 1, got 0");
-  EXPECT_NE(errorOf("weights: [1, 2, 3]\n").find("key 'weights'"), std::string::npos);
-  EXPECT_NE(errorOf("weights: [1, 2, 3, 4, 5, 6, 7, 8, 9, -1]\n").find("10 weights >= 0"), std::string::npos);
+  EXPECT_NE(rulesErrorOf("weights: [1, 2, 3]\n").find("key 'weights'"), std::string::npos);
+  EXPECT_NE(rulesErrorOf("weights: [1, 2, 3, 4, 5, 6, 7, 8, 9, -1]\n").find("10 weights >= 0"), std::string::npos);
 }
 
 TEST(PeopleParams, BundledFileEqualsTheCodeDefaultsAndIsStrict) {

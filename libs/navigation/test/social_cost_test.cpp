@@ -11,20 +11,13 @@
 
 #include "manava/core/error.h"
 #include "manava/navigation/metrics.h"
+#include "rules_text.h"
 
 namespace manava::navigation {
 namespace {
 
-RuleSet parse(const std::string& text) { return ruleSetFromYaml(parseYamlString(text, "rules.yaml")); }
-
-std::string errorOf(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::parseRules;
+using test::rulesErrorOf;
 
 TEST(SocialCost, FrontConeIsTheAngleWithinFortyFiveDegrees) {
   const SocialCostModel model{RuleSet{}};
@@ -48,7 +41,7 @@ TEST(SocialCost, FrontConeIsTheAngleWithinFortyFiveDegrees) {
 }
 
 TEST(SocialCost, FrontConeWidthIsData) {
-  RuleSet wide = parse("proximity:\n  front_cone_deg: 60\n");
+  RuleSet wide = parseRules("proximity:\n  front_cone_deg: 60\n");
   EXPECT_DOUBLE_EQ(wide.proximity.front_cone_deg, 60.0);
   const Vec2 at50(std::cos(deg2rad(50.0)), std::sin(deg2rad(50.0)));
   EXPECT_FALSE(SocialCostModel(RuleSet{}).inFront(at50));
@@ -59,7 +52,7 @@ TEST(SocialCost, FrontConeWidthIsData) {
                    CrowdRules{}.personal_side_cost_per_s);
   EXPECT_DOUBLE_EQ(SocialCostModel(wide).occupancyRate(q, wide.proximity.personal),
                    CrowdRules{}.personal_front_cost_per_s);
-  const std::string bad = errorOf("proximity:\n  front_cone_deg: 120\n");
+  const std::string bad = rulesErrorOf("proximity:\n  front_cone_deg: 120\n");
   EXPECT_NE(bad.find("front_cone_deg"), std::string::npos) << bad;
 }
 
@@ -186,17 +179,17 @@ TEST(SocialCost, NamedWeightsAreFigure615InOrder) {
 }
 
 TEST(SocialCost, WeightsReadAsAListOrByName) {
-  const RuleSet list = parse("weights: [10, 20, 40, 30, 50, 60, 70, 80, 90, 100]\n");
+  const RuleSet list = parseRules("weights: [10, 20, 40, 30, 50, 60, 70, 80, 90, 100]\n");
   EXPECT_EQ(list.weights.entry_front_open, 30);
   EXPECT_EQ(list.weights.wrong_side_front_open, 100);
-  const RuleSet named = parse("weights:\n  surprise_standing: 7\n");
+  const RuleSet named = parseRules("weights:\n  surprise_standing: 7\n");
   EXPECT_EQ(named.weights.surprise_standing, 7);
   EXPECT_EQ(named.weights.surprise_moving, 3);  // the others keep Fig. 6.15
-  const std::string unknown = errorOf("weights:\n  surprise_sitting: 7\n");
+  const std::string unknown = rulesErrorOf("weights:\n  surprise_sitting: 7\n");
   EXPECT_NE(unknown.find("surprise_sitting"), std::string::npos) << unknown;
-  const std::string negative = errorOf("weights:\n  entry_side_open: -1\n");
+  const std::string negative = rulesErrorOf("weights:\n  entry_side_open: -1\n");
   EXPECT_NE(negative.find("entry_side_open"), std::string::npos) << negative;
-  EXPECT_FALSE(errorOf("weights: [1, 2, 3]\n").empty());
+  EXPECT_FALSE(rulesErrorOf("weights: [1, 2, 3]\n").empty());
 }
 
 TEST(SocialCost, MetricsScoreTheEdgeOfTheFrontConeAsFront) {
